@@ -1,0 +1,54 @@
+"""Conditions of one test point, in SI, as the physics receives them.
+
+The campaign loader builds these from a campaign file; notebooks build them directly. They are
+plain frozen dataclasses so that ``ground/`` and ``air/`` need no file or unit machinery.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from .constants import DEVIATION_LIMIT
+
+__all__ = ["GroundConditions", "AirConditions"]
+
+
+@dataclass(frozen=True)
+class GroundConditions:
+    """Conditions of a V_MCG test point (25.149(e))."""
+
+    mass: float  #: airplane mass [kg]
+    cg: float  #: CG position [fraction of MAC] (0.25 = 25 % MAC)
+    t_pd: float = 1.5  #: pilot recognition and reaction delay after the cut [s]
+    altitude: float = 0.0  #: runway pressure altitude [m]
+    delta_isa: float = 0.0  #: temperature offset from ISA [K]
+    #: engine that fails: an engine name of the aircraft file, or ``critical`` (the outboard engine
+    #: that gives the higher V_MCG)
+    failed_engine: str = "critical"
+    wind_speed: float = 0.0  #: wind speed [m/s]
+    #: direction the wind blows from, relative to the runway heading [rad]: 0 headwind,
+    #: +pi/2 from the right
+    wind_from: float = 0.0
+    rolling_friction: float | None = None  #: rolling friction mu [-]; None: the aircraft's
+    nose_wheel: Literal["fixed", "castoring"] | None = None  #: None: the aircraft's
+    rotation_speed: float | None = None  #: V_R, calibrated airspeed [m/s]; None: the aircraft's
+    deviation_limit: float = DEVIATION_LIMIT  #: largest allowed lateral deviation [m]
+    #: where the deviation is measured: ``cg`` or ``main_gear`` (the outermost main-gear track)
+    deviation_at: Literal["cg", "main_gear"] = "cg"
+
+
+@dataclass(frozen=True)
+class AirConditions:
+    """Conditions of a V_MCA test point (25.149(c)), static balance (VMCAv1)."""
+
+    mass: float  #: airplane mass [kg]
+    bank: float = 0.087266462599716  #: bank angle toward the live engine, magnitude [rad] (5 deg)
+    altitude: float = 0.0  #: pressure altitude [m]
+    delta_isa: float = 0.0  #: temperature offset from ISA [K]
+    #: engine that fails: an engine name, or ``critical`` (either outboard engine; with a
+    #: symmetric airplane both give the same speed)
+    failed_engine: str = "critical"
+    #: asymmetric thrust [N]: None takes the available thrust of the engine mirroring the failed
+    #: one, from the aircraft's propulsion data at this altitude and speed
+    thrust: float | None = None

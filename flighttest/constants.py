@@ -1,0 +1,25 @@
+"""Physical constants, each with its source. SI units."""
+
+#: Standard acceleration of gravity [m/s^2] (ISO 2533:1975; CGPM 1901).
+G0 = 9.80665
+#: Specific gas constant of dry air [J/(kg K)] (ISO 2533:1975, table 1).
+R_AIR = 287.05287
+#: Ratio of specific heats of air [-] (ISO 2533:1975).
+GAMMA_AIR = 1.4
+#: Sea-level standard temperature [K] (ISO 2533:1975).
+T0_ISA = 288.15
+#: Sea-level standard pressure [Pa] (ISO 2533:1975).
+P0_ISA = 101325.0
+#: Sea-level standard density [kg/m^3] (ISO 2533:1975: 1.225, here from the gas law so that
+#: density ratios are exactly 1 at sea level).
+RHO0_ISA = P0_ISA / (R_AIR * T0_ISA)
+#: Troposphere temperature lapse rate [K/m] (ISO 2533:1975).
+LAPSE_TROPOSPHERE = -0.0065
+#: Tropopause geopotential altitude [m] (ISO 2533:1975).
+H_TROPOPAUSE = 11000.0
+#: Speed of sound at sea level, ISA [m/s] (sqrt(GAMMA_AIR R_AIR T0_ISA)).
+A0_ISA = (GAMMA_AIR * R_AIR * T0_ISA) ** 0.5
+#: Pedal force limit of CS/FAR 25.149(d) and (e) [N] (150 lbf).
+PEDAL_FORCE_LIMIT = 667.0
+#: Lateral deviation limit of CS/FAR 25.149(e) [m] (30 ft = 9.144 m; the paper and CS-25 use 9 m).
+DEVIATION_LIMIT = 9.0

@@ -1,0 +1,173 @@
+"""Results of the physics, as frozen dataclasses with units in their field docs.
+
+These are the contract between the physics (``ground/``, ``air/``) and everything that stores,
+logs or reports them (``store``, ``rerunlog``, ``report``). Speeds are calibrated airspeeds unless
+a name says otherwise; angles are radians; SI throughout.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import Literal
+
+import numpy as np
+
+__all__ = [
+    "TimeHistory",
+    "RunSummary",
+    "EngineFailureRun",
+    "BalanceResult",
+    "VmcgResult",
+    "VmcaResult",
+]
+
+#: How an engine-failure run ended.
+#: ``recovered``: path parallel to the centerline again with d_max within the limit;
+#: ``exceeded``: the deviation passed the limit (the run may stop there: d_max is then a lower bound);
+#: ``not_parallel``: liftoff (V_R) or the time limit came before the path was parallel again.
+Outcome = Literal["recovered", "exceeded", "not_parallel"]
+
+
+@dataclass(frozen=True)
+class TimeHistory:
+    """Time history of one engine-failure run, one row per integration step.
+
+    All arrays have the length of ``t`` except ``thrust`` (``len(t) x n_engines``).
+    """
+
+    t: np.ndarray  #: time since the engine cut [s]
+    x: np.ndarray  #: distance along the runway from the cut [m]
+    y: np.ndarray  #: lateral deviation of the CG from the centerline, right positive [m]
+    y_main_gear: np.ndarray  #: lateral position of the outermost main gear (failed side) [m]
+    V: np.ndarray  #: ground speed V_k [m/s]
+    V_cas: np.ndarray  #: calibrated airspeed [m/s]
+    psi: np.ndarray  #: heading from the runway direction, nose right positive [rad]
+    chi: np.ndarray  #: track angle from the runway direction, right positive [rad]
+    beta_k: np.ndarray  #: path sideslip chi - psi [rad]
+    r: np.ndarray  #: yaw rate, nose right positive [rad/s]
+    delta_r: np.ndarray  #: rudder, trailing edge left positive [rad]
+    delta_a: np.ndarray  #: aileron, roll right positive [rad]
+    delta_e: np.ndarray  #: elevator, trailing edge down positive [rad]
+    thrust: np.ndarray  #: thrust of each engine [N] (negative: windmilling drag)
+    N_main_left: np.ndarray  #: normal load, left main gear [N]
+    N_main_right: np.ndarray  #: normal load, right main gear [N]
+    N_nose: np.ndarray  #: normal load, nose gear [N]
+    Fy_main_left: np.ndarray  #: tire side force, left main gear, body y [N]
+    Fy_main_right: np.ndarray  #: tire side force, right main gear, body y [N]
+    Fy_nose: np.ndarray  #: tire side force, nose gear, body y [N]
+    engine_names: tuple[str, ...]  #: names of the columns of ``thrust``
+
+    def to_frame(self):
+        """The history as a pandas DataFrame with SI unit suffixes in the column names."""
+        import pandas as pd
+
+        cols = {}
+        units = {"t": "s", "x": "m", "y": "m", "y_main_gear": "m", "V": "mps", "V_cas": "mps",
+                 "psi": "rad", "chi": "rad", "beta_k": "rad", "r": "radps", "delta_r": "rad",
+                 "delta_a": "rad", "delta_e": "rad"}
+        for f in fields(self):
+            if f.name in ("thrust", "engine_names"):
+                continue
+            unit = units.get(f.name, "N")
+            cols[f"{f.name}_{unit}"] = getattr(self, f.name)
+        for j, name in enumerate(self.engine_names):
+            cols[f"thrust_{name}_N"] = self.thrust[:, j]
+        return pd.DataFrame(cols)
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """Summary of one engine-failure run."""
+
+    V_ef: float  #: engine-failure speed, calibrated airspeed [m/s]
+    outcome: Outcome
+    d_max: float  #: largest |lateral deviation| of the CG until the path is parallel [m]
+    t_d_max: float  #: time of d_max after the cut [s]
+    x_d_max: float  #: distance along the runway at d_max [m]
+    d_max_main_gear: float  #: largest |deviation| of the outermost main gear [m]
+    t_end: float  #: time at which the run ended [s]
+    V_end: float  #: calibrated airspeed at the end [m/s]
+    ended_by: Literal["parallel", "liftoff", "time_limit", "deviation_stop"]
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class EngineFailureRun:
+    """One simulated engine failure: its summary and, when kept, its time history."""
+
+    summary: RunSummary
+    history: TimeHistory | None = None
+
+
+@dataclass(frozen=True)
+class BalanceResult:
+    """Static balance-equation V_MCG (HUANG 2011 section 7, ref [4])."""
+
+    method: Literal["aero_thrust", "with_tires"]  #: which forces enter the balance
+    status: Literal["ok", "no_solution"]
+    V_mcg: float | None  #: lowest speed with side force and yaw moment balanced, CAS [m/s]
+    beta_k: float | None  #: path sideslip at that balance [rad]
+    delta_r: float  #: rudder used (full, away from the failed engine) [rad]
+    reason: str = ""
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class VmcgResult:
+    """V_MCG of one test point by the dynamic aircraft-pilot simulation."""
+
+    status: Literal["ok", "not_demonstrable"]
+    V_mcg: float | None  #: lowest engine-failure speed that demonstrates control, CAS [m/s]
+    failed_engine: str  #: the engine that failed (the critical one when asked for)
+    deviation_limit: float  #: the limit used [m]
+    d_max: float | None  #: d_max of the run at V_mcg [m]
+    best_d_max: float  #: smallest d_max of any run that came back parallel [m] (inf if none)
+    window: tuple[float, float] | None  #: controllable engine-failure speeds found, CAS [m/s]
+    runs: tuple[EngineFailureRun, ...]  #: every run of the search, in the order tried
+    governing: EngineFailureRun | None  #: the run at V_mcg (with its history)
+    reason: str = ""  #: why control was not demonstrable, in words
+    tolerance: float = 0.1  #: speed tolerance of the search [m/s]
+
+    def to_dict(self) -> dict:
+        """Plain data for JSON (no time histories)."""
+        return {
+            "status": self.status,
+            "V_mcg": self.V_mcg,
+            "failed_engine": self.failed_engine,
+            "deviation_limit": self.deviation_limit,
+            "d_max": self.d_max,
+            "best_d_max": self.best_d_max if np.isfinite(self.best_d_max) else None,
+            "window": list(self.window) if self.window else None,
+            "reason": self.reason,
+            "tolerance": self.tolerance,
+            "runs": [run.summary.to_dict() for run in self.runs],
+            "governing": self.governing.summary.to_dict() if self.governing else None,
+        }
+
+
+@dataclass(frozen=True)
+class VmcaResult:
+    """V_MCA of one weight by the static balance (Cavanaugh VMCAv1)."""
+
+    status: Literal["ok", "no_solution"]
+    branch: Literal["rudder_limited", "aileron_limited"] | None
+    V_mca_tas: float | None  #: true airspeed [m/s]
+    V_mca_cas: float | None  #: calibrated airspeed [m/s]
+    V_mca_eas: float | None  #: equivalent airspeed [m/s]
+    beta: float | None  #: sideslip [rad]
+    delta_r: float | None  #: rudder [rad]
+    delta_a: float | None  #: aileron [rad]
+    V_stall_tas: float  #: stall speed from C_L_max, true airspeed [m/s]
+    V_stall_cas: float  #: stall speed, calibrated airspeed [m/s]
+    ratio_to_stall: float | None  #: V_MCA / V_S [-]
+    meets_113_vsr: bool | None  #: V_MCA <= 1.13 V_SR (25.149(c))
+    failed_engine: str
+    thrust: float  #: asymmetric thrust used [N]
+    reason: str = ""
+
+    def to_dict(self) -> dict:
+        return asdict(self)

@@ -1,0 +1,123 @@
+"""Units at the edges: every quantity in a file is a string with units, turned into an SI float once.
+
+The core of flighttest works in SI floats only (m, kg, s, N, rad, K, Pa). This module holds the one
+pint registry of the project and the conversion used by the file loaders::
+
+    >>> to_si("150 kt", "speed")
+    77.1666...
+    >>> to_si("0.1 1/deg", "per_angle")   # a derivative per degree -> per radian
+    5.729...
+
+A bare number is accepted only where the quantity is dimensionless ("ratio").
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import pint
+
+__all__ = ["DIMENSIONS", "UnitError", "registry", "to_si", "from_si"]
+
+
+class UnitError(ValueError):
+    """A quantity string that cannot be read, or has the wrong dimension."""
+
+
+# name -> (SI unit, example shown in error messages)
+DIMENSIONS: dict[str, tuple[str, str]] = {
+    "mass": ("kg", "54 t"),
+    "length": ("m", "38 m"),
+    "area": ("m**2", "121.9 m^2"),
+    "speed": ("m/s", "150 kt"),
+    "time": ("s", "1.5 s"),
+    "force": ("N", "45 kN"),
+    "pressure": ("Pa", "1013.25 hPa"),
+    "angle": ("rad", "25 deg"),
+    "per_angle": ("1/rad", "0.1 1/deg"),
+    "per_speed": ("s/m", "0.002 s/m"),
+    "per_speed_squared": ("s**2/m**2", "1e-5 s^2/m^2"),
+    "inertia": ("kg*m**2", "2.6e6 kg*m^2"),
+    "temperature": ("K", "15 degC"),
+    "temperature_difference": ("delta_degC", "10 delta_degC"),
+    "ratio": ("", "25 %"),
+}
+
+
+@functools.cache
+def registry() -> pint.UnitRegistry:
+    """The project's one unit registry (built on first use, ~0.3 s)."""
+    return pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+
+
+def _dimensionality(dimension: str):
+    ureg = registry()
+    unit = DIMENSIONS[dimension][0]
+    return ureg.Quantity(1.0, unit).dimensionality if unit else ureg.Quantity(1.0).dimensionality
+
+
+@functools.lru_cache(maxsize=4096)
+def to_si(value: str | float | int, dimension: str) -> float:
+    """Convert a quantity to an SI float.
+
+    Parameters
+    ----------
+    value : str or float
+        A string with units, e.g. ``"54 t"``, ``"150 kt"``, ``"0.1 1/deg"``. A plain number is
+        accepted only for ``dimension="ratio"`` (dimensionless).
+    dimension : str
+        A key of :data:`DIMENSIONS`, e.g. ``"mass"`` or ``"speed"``.
+
+    Returns
+    -------
+    float
+        The value in the SI unit of that dimension (``DIMENSIONS[dimension][0]``).
+
+    Raises
+    ------
+    UnitError
+        If the string cannot be parsed, has no units where units are needed, or has the wrong
+        dimension ("54 m" for a mass).
+    """
+    unit, example = DIMENSIONS[dimension]
+    label = dimension.replace("_", " ")
+    if isinstance(value, bool):
+        raise UnitError(f"expected a {label} such as '{example}', found {value!r}")
+    if isinstance(value, (int, float)):
+        if not unit:
+            return _finite(float(value), example, label)
+        raise UnitError(f"expected a {label} with units such as '{example}', found the bare number {value!r}")
+    if not isinstance(value, str):
+        raise UnitError(f"expected a {label} such as '{example}', found {type(value).__name__} {value!r}")
+    ureg = registry()
+    text = value.strip().replace("^", "**")
+    try:
+        quantity = ureg.Quantity(text)
+    except Exception as exc:  # pint raises several types (UndefinedUnitError, DimensionalityError, ...)
+        raise UnitError(f"cannot read {value!r} as a {label} (example: '{example}'): {exc}") from None
+    if not isinstance(quantity, ureg.Quantity):
+        quantity = ureg.Quantity(quantity)
+    if quantity.dimensionless and unit and quantity.unitless:
+        raise UnitError(f"expected a {label} with units such as '{example}', found {value!r} without units")
+    if quantity.dimensionality != _dimensionality(dimension):
+        raise UnitError(
+            f"expected a {label} such as '{example}', found {value!r} (dimension {quantity.dimensionality})"
+        )
+    if dimension == "temperature_difference":
+        magnitude = quantity.to("delta_degC").magnitude
+    else:
+        magnitude = quantity.to(unit).magnitude if unit else quantity.to("").magnitude
+    return _finite(float(magnitude), example, label)
+
+
+def _finite(x: float, example: str, label: str) -> float:
+    if not math.isfinite(x):
+        raise UnitError(f"expected a finite {label} such as '{example}', found {x}")
+    return x
+
+
+def from_si(value: float, unit: str) -> float:
+    """Convert an SI float to ``unit`` (for reports and tables), e.g. ``from_si(77.17, "kt")``."""
+    ureg = registry()
+    return float(ureg.Quantity(value, ureg.Quantity(1.0, unit).to_base_units().units).to(unit).magnitude)

@@ -1,0 +1,118 @@
+"""Safe YAML loading with line numbers for validation errors.
+
+Files are read with ``yaml.SafeLoader`` only: tags never construct Python objects. Duplicate keys,
+which PyYAML silently merges, are reported. Pydantic validation errors are mapped back to the line
+of the offending node by walking the composed node tree along the error's location.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from .errors import InputError, Problem
+
+__all__ = ["load_yaml", "validate"]
+
+
+def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
+    """Read a YAML file safely.
+
+    Returns
+    -------
+    data, root_node, text
+        The plain data (dicts, lists, strings, numbers), its node tree (for line numbers) and the
+        raw text.
+
+    Raises
+    ------
+    InputError
+        If the file is missing, unreadable, not YAML, uses tags, has duplicate keys, or is empty.
+    """
+    file = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError.single(file, "file not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError.single(file, f"cannot read the file: {exc}") from None
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 - SafeLoader
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+        line = mark.line + 1 if mark is not None else None
+        reason = getattr(exc, "problem", None) or str(exc)
+        if "could not determine a constructor" in str(exc):
+            reason = "YAML tags are not allowed (" + str(reason).strip() + ")"
+        raise InputError.single(file, f"not valid YAML: {reason}", line=line) from None
+    if data is None:
+        raise InputError.single(file, "the file is empty")
+    problems = list(_duplicate_keys(root, file))
+    if problems:
+        raise InputError(problems)
+    return data, root, text
+
+
+def _duplicate_keys(node: yaml.Node | None, file: str, path: str = ""):
+    if isinstance(node, yaml.MappingNode):
+        seen: set[str] = set()
+        for key, value in node.value:
+            name = str(key.value)
+            here = f"{path}.{name}" if path else name
+            if name in seen:
+                yield Problem(file, key.start_mark.line + 1, here, "duplicate key")
+            seen.add(name)
+            yield from _duplicate_keys(value, file, here)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            yield from _duplicate_keys(item, file, f"{path}.{i}" if path else str(i))
+
+
+def line_of(root: yaml.Node | None, loc: tuple) -> int | None:
+    """1-based line of the node at ``loc`` (keys and list indices), or of its nearest parent."""
+    node, line = root, (root.start_mark.line + 1 if root is not None else None)
+    for part in loc:
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if str(key.value) == str(part):
+                    node, line = value, key.start_mark.line + 1
+                    break
+            else:
+                return line
+        elif isinstance(node, yaml.SequenceNode) and isinstance(part, int) and part < len(node.value):
+            node = node.value[part]
+            line = node.start_mark.line + 1
+        else:
+            return line
+    return line
+
+
+def problems_from_validation(exc: ValidationError, file: str, root: yaml.Node | None, prefix: tuple = ()) -> list[Problem]:
+    """Turn a pydantic ``ValidationError`` into problems with file, line and field."""
+    problems = []
+    for err in exc.errors(include_url=False):
+        loc = prefix + tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+        message = err["msg"]
+        for lead in ("Value error, ", "Assertion failed, "):
+            if message.startswith(lead):
+                message = message[len(lead) :]
+        if err["type"] == "extra_forbidden":
+            message = "unknown key (check the spelling; see the documented keys)"
+        elif err["type"] == "missing":
+            message = "required field is missing"
+        elif "input" in err and err["type"] not in ("value_error",) and not isinstance(err["input"], (dict, list)):
+            message = f"{message}, found {err['input']!r}"
+        problems.append(Problem(file, line_of(root, loc), ".".join(str(p) for p in loc), message))
+    return problems
+
+
+def validate(model: type[BaseModel], data: Any, file: str, root: yaml.Node | None, context: dict | None = None):
+    """Validate ``data`` against ``model``; raise :class:`InputError` listing every problem."""
+    try:
+        return model.model_validate(data, context=context)
+    except ValidationError as exc:
+        raise InputError(problems_from_validation(exc, file, root)) from None
