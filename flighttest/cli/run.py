@@ -1,0 +1,103 @@
+"""``flighttest run CAMPAIGN -o OUT``: run every test point of a campaign into a run directory.
+
+Points run in parallel on local processes (``--jobs``) or on a Dask cluster (``--executor dask``,
+``--scheduler`` for an existing one). Each finished point is stored at once in OUT/points/, so an
+interrupted run continues with ``--resume``, which skips every point already computed from the
+same inputs. OUT gets results.csv and results.parquet (one row per point), manifest.json, the
+Rerun log timehistories.rrd and the report (report.html, report.pdf).
+
+An existing OUT is never overwritten without ``--force``.
+
+Exit status: 0 every point ok (or not demonstrable), 1 some point failed numerically (the others
+completed; see the ``message`` column), 2 bad input or usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from ..campaign import load_campaign
+from ..runner import DaskExecutor, LocalExecutor, run_campaign
+from . import CommandError
+
+__all__ = ["add_parser", "run"]
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number of jobs, found {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1 job, found {value}")
+    return value
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser("run", help="run a campaign into a run directory", description=__doc__,
+                                   formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("campaign", metavar="CAMPAIGN", help="campaign file (YAML, format flighttest-campaign/1)")
+    parser.add_argument("-o", "--output", metavar="OUT", required=True, help="run directory to write")
+    parser.add_argument("-j", "--jobs", type=_positive_int, default=None, metavar="N",
+                        help="worker processes (default: every core)")
+    parser.add_argument("--executor", choices=("local", "dask"), default="local",
+                        help="local processes (default) or a Dask distributed cluster")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="address of a running Dask scheduler (implies --executor dask); its workers must "
+                        "see OUT. Default: a LocalCluster on 127.0.0.1 with --jobs workers")
+    parser.add_argument("--batch-size", type=_positive_int, default=None, metavar="N",
+                        help="test points per task (default: chosen from the number of points and workers)")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--resume", action="store_true",
+                       help="continue a run in OUT: skip points already computed from the same inputs")
+    group.add_argument("--force", action="store_true", help="replace an existing run directory OUT")
+    parser.add_argument("--no-pdf", action="store_true", help="write the HTML report but not the PDF")
+    parser.add_argument("--no-rerun", action="store_true", help="do not write the Rerun log timehistories.rrd")
+    parser.set_defaults(handler=run)
+
+
+def _hook(module: str, name: str):
+    """``module.name``, or None while that module is not part of the installation."""
+    try:
+        return getattr(importlib.import_module(module), name, None)
+    except ModuleNotFoundError as exc:
+        if exc.name == module:
+            return None
+        raise
+
+
+def run(args) -> int:
+    campaign = load_campaign(args.campaign)
+    if args.scheduler or args.executor == "dask":
+        executor = DaskExecutor(args.scheduler, args.jobs)
+    else:
+        executor = LocalExecutor(args.jobs)
+    rerun = not args.no_rerun and _hook("flighttest.rerunlog", "log_points") is not None
+    if not args.no_rerun and not rerun:
+        print("note: the Rerun log is not part of this installation yet (flighttest.rerunlog); skipped",
+              file=sys.stderr)
+    try:
+        outcome = run_campaign(campaign, args.output, executor, resume=args.resume, force=args.force,
+                               rerun=rerun, batch_size=args.batch_size, command=["flighttest", *args.argv])
+    except OSError as exc:  # e.g. a Dask scheduler that cannot be reached, an unwritable folder
+        raise CommandError(f"{type(exc).__name__}: {exc}") from None
+
+    render_report = _hook("flighttest.report", "render_report")
+    if render_report is not None:
+        render_report(outcome.run.path, pdf=not args.no_pdf)
+    else:
+        print("note: the report is not part of this installation yet (flighttest.report); skipped", file=sys.stderr)
+
+    n, failed = len(outcome.records), outcome.failed
+    not_demonstrable = sum(r["status"] == "not_demonstrable" for r in outcome.records)
+    print(f"{n} points: {len(outcome.computed)} computed, {len(outcome.reused)} reused; "
+          f"{n - len(failed) - not_demonstrable} ok, {not_demonstrable} not demonstrable, {len(failed)} failed")
+    print(f"results: {outcome.run.path / 'results.csv'}")
+    for point_id in failed[:10]:
+        record = next(r for r in outcome.records if r["point_id"] == point_id)
+        print(f"failed: {point_id} ({record['label']}): {record['error']}", file=sys.stderr)
+    if len(failed) > 10:
+        print(f"... and {len(failed) - 10} more failed points (see results.csv)", file=sys.stderr)
+    return 1 if failed else 0

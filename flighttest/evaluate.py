@@ -1,0 +1,68 @@
+"""The physics of one test point: the evaluator the runner calls in its workers.
+
+The runner knows nothing of the physics; it receives an evaluator, a function
+``evaluate(aircraft, point) -> Evaluation``. :func:`evaluate_point` is the real one: V_MCG by the
+aircraft-pilot simulation and the balance method (``flighttest.ground``), V_MCA by the static
+balance (``flighttest.air``). Tests give the runner other evaluators.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from .aircraft import Aircraft
+from .campaign import TestPoint
+from .results import BalanceResult, VmcaResult, VmcgResult
+
+__all__ = ["Evaluation", "evaluate_point"]
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """What the physics found for one point."""
+
+    #: ``ok``, or ``not_demonstrable`` (V_MCG: no controllable engine-failure speed before V_R;
+    #: V_MCA: no balance)
+    status: Literal["ok", "not_demonstrable"]
+    vmcg: VmcgResult | None = None  #: for vmcg points
+    balance: BalanceResult | None = None  #: balance-method V_MCG, for vmcg points
+    vmca: VmcaResult | None = None  #: for vmca points
+
+    def history_frame(self):
+        """The governing engine-failure run as a table (``TimeHistory.to_frame()``), or None."""
+        if self.vmcg is None or self.vmcg.governing is None or self.vmcg.governing.history is None:
+            return None
+        return self.vmcg.governing.history.to_frame()
+
+    @property
+    def result(self) -> VmcgResult | VmcaResult:
+        """The main result (what the Rerun log draws)."""
+        return self.vmcg if self.vmcg is not None else self.vmca
+
+
+def evaluate_point(aircraft: Aircraft, point: TestPoint) -> Evaluation:
+    """V_MCG (search and balance) or V_MCA of one test point.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        The airplane, SI.
+    point : TestPoint
+        The point; ``point.conditions`` is a ``GroundConditions`` (vmcg) or ``AirConditions`` (vmca).
+
+    Returns
+    -------
+    Evaluation
+        Exceptions from the physics propagate: the runner records them as ``status: error``.
+    """
+    if point.kind == "vmcg":
+        from .ground import balance_vmcg, find_vmcg
+
+        vmcg = find_vmcg(aircraft, point.conditions)
+        balance = balance_vmcg(aircraft, point.conditions)
+        return Evaluation("ok" if vmcg.status == "ok" else "not_demonstrable", vmcg=vmcg, balance=balance)
+    from .air import vmca
+
+    result = vmca(aircraft, point.conditions)
+    return Evaluation("ok" if result.status == "ok" else "not_demonstrable", vmca=result)
