@@ -25,6 +25,10 @@ class UnitError(ValueError):
     """A quantity string that cannot be read, or has the wrong dimension."""
 
 
+# Pint counts angles as dimensionless, so "0.1 deg" would pass as a "per angle" derivative; the
+# power of the radian in the root units is checked separately.
+_ANGLE_POWER = {"angle": 1, "per_angle": -1}
+
 # name -> (SI unit, example shown in error messages)
 DIMENSIONS: dict[str, tuple[str, str]] = {
     "mass": ("kg", "54 t"),
@@ -81,29 +85,32 @@ def to_si(value: str | float | int, dimension: str) -> float:
         dimension ("54 m" for a mass).
     """
     unit, example = DIMENSIONS[dimension]
-    label = dimension.replace("_", " ")
+    label = ("an " if dimension[0] in "aeiou" else "a ") + dimension.replace("_", " ")
     if isinstance(value, bool):
-        raise UnitError(f"expected a {label} such as '{example}', found {value!r}")
+        raise UnitError(f"expected {label} such as '{example}', found {value!r}")
     if isinstance(value, (int, float)):
         if not unit:
             return _finite(float(value), example, label)
-        raise UnitError(f"expected a {label} with units such as '{example}', found the bare number {value!r}")
+        raise UnitError(f"expected {label} with units such as '{example}', found the bare number {value!r}")
     if not isinstance(value, str):
-        raise UnitError(f"expected a {label} such as '{example}', found {type(value).__name__} {value!r}")
+        raise UnitError(f"expected {label} such as '{example}', found {type(value).__name__} {value!r}")
     ureg = registry()
     text = value.strip().replace("^", "**")
     try:
         quantity = ureg.Quantity(text)
     except Exception as exc:  # pint raises several types (UndefinedUnitError, DimensionalityError, ...)
-        raise UnitError(f"cannot read {value!r} as a {label} (example: '{example}'): {exc}") from None
+        raise UnitError(f"cannot read {value!r} as {label} (example: '{example}'): {exc}") from None
     if not isinstance(quantity, ureg.Quantity):
         quantity = ureg.Quantity(quantity)
     if quantity.dimensionless and unit and quantity.unitless:
-        raise UnitError(f"expected a {label} with units such as '{example}', found {value!r} without units")
+        raise UnitError(f"expected {label} with units such as '{example}', found {value!r} without units")
     if quantity.dimensionality != _dimensionality(dimension):
         raise UnitError(
-            f"expected a {label} such as '{example}', found {value!r} (dimension {quantity.dimensionality})"
+            f"expected {label} such as '{example}', found {value!r} (dimension {quantity.dimensionality})"
         )
+    angle_power = dict(ureg.get_root_units(quantity.units)[1]._units).get("radian", 0)
+    if angle_power != _ANGLE_POWER.get(dimension, 0):
+        raise UnitError(f"expected {label} such as '{example}', found {value!r} (angle units do not match)")
     if dimension == "temperature_difference":
         magnitude = quantity.to("delta_degC").magnitude
     else:
@@ -113,7 +120,7 @@ def to_si(value: str | float | int, dimension: str) -> float:
 
 def _finite(x: float, example: str, label: str) -> float:
     if not math.isfinite(x):
-        raise UnitError(f"expected a finite {label} such as '{example}', found {x}")
+        raise UnitError(f"expected {label} with a finite value such as '{example}', found {x}")
     return x
 
 

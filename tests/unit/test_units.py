@@ -39,3 +39,9 @@ def test_to_si_rejects_wrong_units(text, dimension):
 
 def test_from_si_round_trip():
     assert from_si(to_si("150 kt", "speed"), "kt") == pytest.approx(150.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("text, dimension", [("0.000805 deg", "per_angle"), ("25 %", "angle"), ("3 deg", "ratio"), ("1 deg/s", "speed")])
+def test_angle_units_are_checked_although_pint_calls_them_dimensionless(text, dimension):
+    with pytest.raises(UnitError):
+        to_si(text, dimension)

@@ -232,13 +232,7 @@ def test_bad_conditions_are_rejected(b747):
         ('C_n_beta: "0.002618 1/deg"', "C_n_beta: 0.002618", "aerodynamics.air.C_n_beta"),
         ('rudder_limit: "15 deg"', 'rudder_limit: "-15 deg"', "controls.rudder_limit"),
         ('aileron_limit: "25 deg"', 'aileron_limit: "-25 deg"', "controls.aileron_limit"),
-        pytest.param(
-            'C_l_da: "0.000805 1/deg"', 'C_l_da: "0.000805 deg"', "aerodynamics.air.C_l_da",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="units.to_si accepts 'deg' for a per-angle quantity (pint's angles are dimensionless)",
-            ),
-        ),
+        ('C_l_da: "0.000805 1/deg"', 'C_l_da: "0.000805 deg"', "aerodynamics.air.C_l_da"),
     ],
 )
 def test_bad_aircraft_file_names_the_field(tmp_path, old, new, field):
