@@ -1,0 +1,168 @@
+"""V_MCG search on the engine-failure speed (HUANG 2011 section 6), made robust.
+
+The paper hunts and bisects on d_max(V_EF) = 9 m assuming one crossing and no upper limit. The
+controllable speeds can instead form a window: d_max falls as the failure speed rises, but from
+some speed on the airplane reaches V_R before its path is parallel again, which does not
+demonstrate control; for long reaction delays the window closes (Table 1, t_pd = 2.5 s).
+
+Here a run demonstrates control only if its path is parallel again before liftoff with
+d_max <= limit (``recovered``). The search scans downward from just below V_R in steps of
+``scan_step``: through the speeds that reach V_R first (``not_parallel``), into the window, and
+stops at the first failure below it. The lower edge of the window is bisected to ``tolerance``.
+When the scan steps straight from ``not_parallel`` to a deviation beyond the limit, the window
+(if any) is narrower than the step and lies at the upper end of the parallel speeds (d_max
+decreases with speed), so that boundary is bisected and d_max checked there: no narrow window is
+missed, and no false V_MCG is reported when there is none (``not_demonstrable``, with the best
+d_max found). Assumption, stated: d_max decreases with the engine-failure speed among runs that
+come back parallel.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..aircraft import Aircraft
+from ..atmosphere import tas_to_cas
+from ..conditions import GroundConditions
+from ..results import EngineFailureRun, VmcgResult
+from .parameters import GroundModel, P, build_model
+from .simulate import DT, run_model
+
+__all__ = ["find_vmcg", "search_model", "resolve_failed_engines"]
+
+
+def resolve_failed_engines(aircraft: Aircraft, conditions: GroundConditions) -> list[tuple[str, int]]:
+    """Engines to try: the named one, or for ``critical`` the outermost engine on each side.
+
+    With identical engines the outermost engine of a side gives the largest thrust moment, so the
+    critical engine is one of the two (crosswind or asymmetry decides which).
+    """
+    if conditions.failed_engine == "critical":
+        return [(aircraft.engines[i].name, i) for i in aircraft.outboard_engines()]
+    return [(conditions.failed_engine, aircraft.engine(conditions.failed_engine))]
+
+
+def find_vmcg(
+    aircraft: Aircraft,
+    conditions: GroundConditions,
+    *,
+    tolerance: float = 0.1,
+    scan_step: float = 2.0,
+    keep_histories: bool = False,
+    dt: float = DT,
+) -> VmcgResult:
+    """Lowest engine-failure speed that demonstrates control on the ground (V_MCG).
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        Aircraft with ground-run data.
+    conditions : GroundConditions
+        The test point; ``deviation_limit`` [m] and ``deviation_at`` set the criterion;
+        ``failed_engine="critical"`` searches both outboard engines and returns the higher V_MCG
+        (a side that cannot demonstrate control at all wins).
+    tolerance : float
+        Width of the final bracket on V_MCG [m/s] (HUANG 2011: delta_VMCG = 0.1 m/s).
+    scan_step : float
+        Step of the downward scan [m/s].
+    keep_histories : bool
+        Keep the time history of every run (for the Rerun log); the governing run always has one.
+    dt : float
+        Integration step [s].
+
+    Returns
+    -------
+    VmcgResult
+        V_mcg (CAS [m/s]) or ``not_demonstrable``, the search log and the governing run.
+    """
+    results = [
+        search_model(build_model(aircraft, conditions, name), conditions, tolerance=tolerance, scan_step=scan_step,
+                     keep_histories=keep_histories, dt=dt)
+        for name, _ in resolve_failed_engines(aircraft, conditions)
+    ]
+    failing = [r for r in results if r.status == "not_demonstrable"]
+    if failing:
+        return min(failing, key=lambda r: r.best_d_max)
+    return max(results, key=lambda r: r.V_mcg)
+
+
+def search_model(
+    model: GroundModel,
+    conditions: GroundConditions,
+    *,
+    tolerance: float = 0.1,
+    scan_step: float = 2.0,
+    keep_histories: bool = False,
+    dt: float = DT,
+    V_min: float = 5.0,
+) -> VmcgResult:
+    """The V_MCG search of :func:`find_vmcg` on one resolved model (one failed engine)."""
+    limit = conditions.deviation_limit
+    runs: list[EngineFailureRun] = []
+
+    def simulate(V: float, keep: bool = keep_histories) -> EngineFailureRun:
+        # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
+        # centerline has failed: stop it there, d_max is then a lower bound.
+        stop = 2.0 * limit + (model.p[P.YM] if conditions.deviation_at == "main_gear" else 0.0)
+        run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
+                        stop_deviation=stop, keep_history=keep)
+        runs.append(run)
+        return run
+
+    def passes(run: EngineFailureRun) -> bool:
+        return run.summary.outcome == "recovered"
+
+    # Downward scan from just below V_R: not_parallel ... recovered ... first failure.
+    V_R = float(tas_to_cas(model.p[P.VR], model.atmosphere))
+    above = lowest_pass = lower_fail = None
+    for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):
+        run = simulate(V_R - k * scan_step)
+        if passes(run):
+            lowest_pass = run
+        elif run.summary.outcome == "not_parallel" and lowest_pass is None:
+            above = run
+        else:
+            lower_fail = run
+            break
+
+    if lowest_pass is None and lower_fail is not None and above is not None:
+        # Straight from not_parallel to a failure: a window, if any, is at the parallel boundary.
+        lo, hi = lower_fail.summary.V_ef, above.summary.V_ef
+        while hi - lo > tolerance and lowest_pass is None:
+            run = simulate(0.5 * (lo + hi))
+            if passes(run):
+                lowest_pass = run
+            elif run.summary.outcome == "not_parallel":
+                hi = run.summary.V_ef
+            else:
+                lo, lower_fail = run.summary.V_ef, run
+
+    parallel = [_criterion(r, conditions) for r in runs if r.summary.ended_by == "parallel"]
+    best = min(parallel, default=math.inf)
+    if lowest_pass is None:
+        reason = ("no engine-failure speed below V_R brings the path back parallel to the centerline before liftoff"
+                  if not parallel else f"every run that comes back parallel before liftoff deviates more than "
+                  f"{limit:g} m (best d_max {best:.2f} m)")
+        return VmcgResult("not_demonstrable", None, model.failed_engine, limit, None, best, None, tuple(runs), None,
+                          reason=reason, tolerance=tolerance)
+
+    # Lower edge of the window: bisect between the highest failing and the lowest passing speed.
+    reason = "" if lower_fail else f"control demonstrated down to the lowest speed searched ({V_min:g} m/s)"
+    lo = lower_fail.summary.V_ef if lower_fail else lowest_pass.summary.V_ef
+    while lowest_pass.summary.V_ef - lo > tolerance:
+        run = simulate(0.5 * (lo + lowest_pass.summary.V_ef))
+        if passes(run):
+            lowest_pass = run
+        else:
+            lo = run.summary.V_ef
+    window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
+    governing = lowest_pass if lowest_pass.history is not None else run_model(
+        model, lowest_pass.summary.V_ef, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
+        keep_history=True)
+    return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
+                      best, window, tuple(runs), governing, reason=reason, tolerance=tolerance)
+
+
+def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:
+    s = run.summary
+    return s.d_max_main_gear if conditions.deviation_at == "main_gear" else s.d_max

@@ -1,0 +1,124 @@
+"""Physical invariants of the ground-run model (flighttest.ground)."""
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flighttest import GroundConditions, load_aircraft
+from flighttest.constants import G0
+from flighttest.ground import find_vmcg, simulate_engine_failure
+from flighttest.ground.model import A, N_STATE, S, derivatives
+from flighttest.ground.parameters import P, build_model
+
+AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
+
+
+@pytest.fixture(scope="module")
+def aircraft():
+    return load_aircraft(AIRCRAFT)
+
+
+@pytest.fixture
+def cond():
+    return GroundConditions(mass=54_000.0, cg=0.25, t_pd=1.5, failed_engine="right_outboard")
+
+
+def test_left_and_right_failures_are_mirror_images(aircraft, cond):
+    right = simulate_engine_failure(aircraft, cond, 42.0, failed_engine="right_outboard").history
+    left = simulate_engine_failure(aircraft, cond, 42.0, failed_engine="left_outboard").history
+    assert len(left.t) == len(right.t)
+    for odd in ("y", "psi", "chi", "beta_k", "r", "delta_r", "delta_a", "Fy_main_left", "Fy_nose"):
+        a, b = getattr(right, odd), getattr(left, odd)
+        if odd == "Fy_main_left":
+            b = left.Fy_main_right
+        assert np.max(np.abs(a + b)) < 1e-9 * max(1.0, np.max(np.abs(a))), odd
+    for even in ("x", "V", "N_nose"):
+        assert np.allclose(getattr(right, even), getattr(left, even), rtol=0, atol=1e-9)
+    assert np.allclose(right.N_main_left, left.N_main_right, rtol=1e-12, atol=1e-6)
+    assert np.allclose(right.thrust, left.thrust[:, ::-1], rtol=1e-12, atol=1e-6)
+    # The deviation is toward the failed engine: right of the centerline for a right failure.
+    assert right.y[-1] > 0 and right.psi[5] > 0
+
+
+def test_crosswind_trim_holds_the_centerline_with_all_engines(aircraft, cond):
+    windy = replace(cond, wind_speed=2.5, wind_from=math.radians(60))
+    run = simulate_engine_failure(aircraft, windy, 35.0, failed_engine=None)
+    h = run.history
+    assert h.delta_r[0] != 0.0 and h.psi[0] != 0.0
+    # Trimmed at the cut; the trim drifts off slowly as the speed grows (rudder held, eq. 21).
+    assert np.max(np.abs(h.y[h.t < 2.0])) < 0.02
+
+
+def test_all_engines_running_gives_no_lateral_drift(aircraft, cond):
+    run = simulate_engine_failure(aircraft, cond, 30.0, failed_engine=None)
+    h = run.history
+    assert run.summary.ended_by == "liftoff"
+    assert np.max(np.abs(h.y)) < 1e-9
+    assert np.max(np.abs(h.psi)) < 1e-12
+    assert np.max(np.abs(h.delta_r)) < 1e-12
+    assert np.all(np.diff(h.V) > 0)
+
+
+def test_initial_acceleration_matches_hand_calculation(aircraft, cond):
+    # m dV/dt = n T cos(phi_T) - D - mu (m g - L - n T sin(phi_T)) on the centerline, all engines at
+    # their available thrust at the instant of the cut (HUANG 2011 eq. 1, x row).
+    V = 40.0
+    model = build_model(aircraft, cond, "right_outboard")
+    p = model.p
+    prop = aircraft.propulsion
+    T = prop.available_thrust(V, 1.0)
+    q = 0.5 * p[P.RHO] * V**2
+    S_ref = aircraft.geometry.wing_area
+    ga = aircraft.aerodynamics.ground_run
+    n, phi, mu = len(aircraft.engines), prop.installation_angle, aircraft.gear.rolling_friction
+    hand = (n * T * math.cos(phi) - ga.C_D * q * S_ref - mu * (cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))) / cond.mass
+
+    s = np.zeros(N_STATE)
+    s[S.V] = V
+    ds, aux = np.zeros(N_STATE), np.zeros(A.THRUST + n)
+    derivatives(0.0, s, False, p, model.engine_y, model.engine_lt, model.tire_slip, model.tire_K,
+                model.rudder_q, model.rudder_limit, ds, aux)
+    assert ds[S.V] == pytest.approx(hand, rel=1e-12)
+    assert ds[S.CHI] == 0.0 and ds[S.R] == 0.0
+    # Loads carry weight less lift and thrust lift, the nose wheel the pilot's light load.
+    assert aux[A.NL] + aux[A.NR] + aux[A.NN] == pytest.approx(cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
+
+
+def test_vmcg_does_not_decrease_with_reaction_delay(aircraft):
+    speeds = []
+    for t_pd in (0.5, 0.8, 1.0, 1.2, 1.5, 1.8, 2.0, 2.2):
+        r = find_vmcg(aircraft, GroundConditions(mass=54_000.0, cg=0.25, t_pd=t_pd, failed_engine="right_outboard"))
+        speeds.append(math.inf if r.V_mcg is None else r.V_mcg)
+    # Non-decreasing to within the search tolerance (0.1 m/s).
+    assert all(b >= a - 0.1 for a, b in zip(speeds, speeds[1:])), speeds
+
+
+def test_halving_the_step_changes_vmcg_by_less_than_5_cm_per_s(aircraft, cond):
+    coarse = find_vmcg(aircraft, cond, tolerance=0.005)
+    fine = find_vmcg(aircraft, cond, tolerance=0.005, dt=0.01)
+    assert abs(coarse.V_mcg - fine.V_mcg) < 0.05
+
+
+def test_critical_engine_is_the_upwind_outboard_in_a_crosswind(aircraft, cond):
+    # A crosswind from the left weathercocks the nose left, the way a left engine failure yaws it:
+    # the upwind (left) engine is critical, and "critical" returns the side with the higher V_MCG.
+    windy = replace(cond, failed_engine="critical", wind_speed=2.5, wind_from=math.radians(-90))
+    both = {e: find_vmcg(aircraft, replace(windy, failed_engine=e)) for e in ("left_outboard", "right_outboard")}
+    critical = find_vmcg(aircraft, windy)
+    worst = max(both, key=lambda e: both[e].V_mcg or math.inf)
+    assert critical.failed_engine == worst
+    assert critical.V_mcg == both[worst].V_mcg
+    assert worst == "left_outboard"
+    assert both["left_outboard"].V_mcg > both["right_outboard"].V_mcg + 0.5
+
+
+def test_parallel_event_is_where_the_deviation_peaks(aircraft, cond):
+    run = simulate_engine_failure(aircraft, cond, 45.0)
+    h = run.history
+    assert run.summary.ended_by == "parallel"
+    assert abs(h.chi[-1]) < 1e-12
+    assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-12)
+    assert run.summary.d_max == pytest.approx(h.y[-1], abs=1e-12)
