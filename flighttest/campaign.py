@@ -56,6 +56,7 @@ import hashlib
 import itertools
 import json
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -202,16 +203,23 @@ def expand_range(spec: Any, dimension: str, *, units_required: bool = True) -> l
         raise ValueError(f"the range has {n} values, more than {MAX_POINTS}")
     # write the values in the unit of start, as the user would list them
     ureg = registry()
-    unit = ureg.Quantity(str(spec["start"]).replace("^", "**")).units if isinstance(spec["start"], str) else None
     si_unit = DIMENSIONS[dimension][0] or "dimensionless"
+    unit_text = _unit_text(spec["start"])
     values = []
     for i in range(n):
         x = si["start"] + i * si["step"]
-        if unit is None or unit.dimensionless and str(unit) == "dimensionless":
+        if not unit_text:
             values.append(f"{x:.12g}")
         else:
-            values.append(f"{ureg.Quantity(x, si_unit).to(unit).magnitude:.12g} {unit:~}")
+            magnitude = ureg.Quantity(x, si_unit).to(ureg.Quantity(1.0, unit_text.replace("^", "**")).units).magnitude
+            values.append(f"{magnitude:.12g} {unit_text}")
     return values
+
+
+def _unit_text(value: Any) -> str:
+    """The unit as the user wrote it: ``"440000 lb"`` -> ``"lb"``; a bare number -> ``""``."""
+    match = re.match(r"\s*[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?\s*(.*?)\s*$", str(value))
+    return match.group(1) if match else ""
 
 
 def _axis(name: str):
@@ -402,7 +410,8 @@ def load_campaign(path: str | Path) -> Campaign:
     try:
         spec = CampaignFile.model_validate(data)
     except ValidationError as exc:
-        raise InputError(problems_from_validation(exc, file, root) + aircraft_problems) from None
+        raise InputError([_yaml11_hint(p) for p in problems_from_validation(exc, file, root)]
+                         + aircraft_problems) from None
     if aircraft_problems:
         raise InputError(aircraft_problems)
     if not spec.points and not spec.matrices:
@@ -423,6 +432,13 @@ def load_campaign(path: str | Path) -> Campaign:
         campaign_sha256=_file_sha256(path),
         aircraft_sha256=aircraft_sha256,
     )
+
+
+def _yaml11_hint(problem: Problem) -> Problem:
+    """YAML 1.1 reads ``no``, ``yes``, ``on``, ``off`` as booleans: say so where that bites."""
+    if problem.message.endswith(("found False", "found True")):
+        return dataclasses.replace(problem, message=problem.message + " (YAML reads yes/no/on/off as true/false: quote the word)")
+    return problem
 
 
 def _tags(text: str, file: str):
@@ -471,7 +487,7 @@ def _expand(spec: CampaignFile, data: dict, root, file: str, aircraft: Aircraft,
             problems.append(Problem(file, line_of(root, ("matrices", j)), f"matrices.{j}",
                                     f"the matrix expands to {size} points, more than {MAX_POINTS}"))
             continue
-        names = list(axes)
+        names = [k for k in data["matrices"][j] if k in axes]  # file order: labels read as written
         varying = [k for k in names if len(axes[k]) > 1]
         prefix = matrix.label or f"matrix {j}"
         for combo in itertools.product(*(axes[k] for k in names)):

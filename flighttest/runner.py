@@ -230,24 +230,20 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
         except Exception as exc:  # a numerical failure of one point must not stop the others
             evaluation, record = None, point_record(point, error=f"{type(exc).__name__}: {exc}")
         seconds = time.perf_counter() - start
-        if evaluation is not None:
-            history = evaluation.history_frame()
-            if rerun_id is not None:
-                _log_rerun(run, rerun_id, record, evaluation)
-            run.write_point(record, history)
-        else:
-            run.write_point(record)
+        if rerun_id is not None:
+            _log_rerun(run, rerun_id, record, evaluation.result if evaluation else None, aircraft)
+        run.write_point(record, evaluation.history_frame() if evaluation else None)
         done.append({"record": record, "seconds": seconds})
     return done
 
 
-def _log_rerun(run: RunDirectory, rerun_id: str, record: dict, evaluation: Evaluation) -> None:
+def _log_rerun(run: RunDirectory, rerun_id: str, record: dict, result, aircraft: Aircraft) -> None:
     """The point's Rerun part, written before its record so that a stored point has its log."""
     from .rerunlog import log_points
 
     part = run.rerun_part(record["point_id"])
     tmp = part.with_name(f".{part.stem}.tmp.rrd")
-    log_points(tmp, rerun_id, [(record, evaluation.result)])
+    log_points(tmp, rerun_id, [(record, result)], aircraft=aircraft)
     os.replace(tmp, part)
 
 

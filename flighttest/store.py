@@ -68,10 +68,26 @@ def jsonable(value: Any) -> Any:
     return value
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+#: Permissions of the files written (mkstemp would make them private to the user).
+_FILE_MODE = 0o666 & ~_umask()
+
+
+def _temporary(path: Path) -> tuple[int, str]:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.fchmod(fd, _FILE_MODE)
+    return fd, tmp
+
+
 def atomic_write(path: Path, data: bytes | str) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder and :func:`os.replace`."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, tmp = _temporary(path)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data.encode() if isinstance(data, str) else data)
@@ -82,7 +98,7 @@ def atomic_write(path: Path, data: bytes | str) -> None:
 
 
 def _atomic_parquet(frame: pd.DataFrame, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, tmp = _temporary(path)
     os.close(fd)
     try:
         frame.to_parquet(tmp, index=False)
@@ -138,8 +154,9 @@ class RunDirectory:
     def remove_partial_files(self) -> None:
         """Delete temporary files left by a killed run."""
         for folder in (self.path, self.points, self.histories, self.rerun):
-            for tmp in folder.glob(".*.tmp"):
-                tmp.unlink(missing_ok=True)
+            for pattern in (".*.tmp", ".*.tmp.rrd"):
+                for tmp in folder.glob(pattern):
+                    tmp.unlink(missing_ok=True)
 
     # --- points ---------------------------------------------------------------------------------
 

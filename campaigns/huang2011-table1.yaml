@@ -1,0 +1,24 @@
+# HUANG, WANG and JIA (2011), Table 1: V_MCG of the example four-engine turboprop for four pilot
+# delays, right outboard engine failed, sea level ISA, nose wheel fixed along the body axis.
+# The paper gives 34.0 / 39.8 / 50.1 m/s at t_pd = 1 / 1.5 / 2 s, no V_MCG at 2.5 s, and the
+# balance method 42.2 m/s with beta_k 4.3 deg.
+#   flighttest check campaigns/huang2011-table1.yaml
+#   flighttest run campaigns/huang2011-table1.yaml -o runs/huang2011-table1
+format: flighttest-campaign/1
+title: HUANG 2011 Table 1 - V_MCG against pilot delay
+description: >
+  Reproduction of Table 1 of Huang, Wang and Jia, "Research on the minimum control speed on the
+  ground of aircraft", Procedia Engineering 17 (2011).
+aircraft: aircraft/huang2011-4eng.yaml
+defaults:
+  weight: 54 t                  # the paper's takeoff mass (the aircraft's reference mass)
+  cg: 25 %                      # the aircraft's reference CG
+  altitude: 0 ft
+  delta_isa: 0 delta_degC
+  failed_engine: right_outboard
+  nose_wheel: fixed             # HUANG 2011, step 2: delta_n = 0
+  deviation_limit: 9 m          # the paper's and CS 25.149(e)'s limit
+matrices:
+  - kind: vmcg
+    label: table1
+    t_pd: [1 s, 1.5 s, 2 s, 2.5 s]

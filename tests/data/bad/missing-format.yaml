@@ -1,0 +1,4 @@
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+points:
+  - {kind: vmcg, weight: 54 t}

@@ -1,0 +1,4 @@
+format: flighttest-campaign/1
+title: [unclosed
+points:
+  - kind: vmcg

@@ -1,0 +1,7 @@
+format: flighttest-campaign/1
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+matrices:
+  - kind: vmcg
+    weight: 54 t
+    t_pd: {start: 1 s, stop: 2 s}

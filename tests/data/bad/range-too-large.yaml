@@ -1,0 +1,6 @@
+format: flighttest-campaign/1
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+matrices:
+  - kind: vmcg
+    weight: {start: 1 t, stop: 1000 t, step: 1 kg}

@@ -1,0 +1,8 @@
+format: flighttest-campaign/1
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+points:
+  - kind: vmcg
+    weight: 54 t
+    temperature: 15 degC
+    delta_isa: 0 delta_degC

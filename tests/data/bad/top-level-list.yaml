@@ -1,0 +1,2 @@
+- format: flighttest-campaign/1
+- title: a list, not a mapping

@@ -1,0 +1,6 @@
+format: flighttest-campaign/1
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+points:
+  - kind: vmcg
+    wieght: 54 t

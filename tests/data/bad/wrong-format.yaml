@@ -1,0 +1,5 @@
+format: flighttest-campaign/2
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+points:
+  - {kind: vmcg, weight: 54 t}

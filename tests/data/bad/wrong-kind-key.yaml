@@ -1,0 +1,7 @@
+format: flighttest-campaign/1
+title: bad input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+points:
+  - kind: vmcg
+    weight: 54 t
+    bank: 5 deg

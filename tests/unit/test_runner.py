@@ -1,0 +1,102 @@
+"""The runner's plumbing with stand-in physics: batching, storing, failures, resume, executors."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from flighttest.campaign import load_campaign
+from flighttest.evaluate import Evaluation
+from flighttest.results import VmcaResult
+from flighttest.runner import DaskExecutor, LocalExecutor, make_batches, run_batch, run_campaign
+
+ROOT = Path(__file__).resolve().parents[2]
+B747 = ROOT / "campaigns" / "aircraft" / "b747-100.yaml"
+
+
+def fake_vmca(aircraft, point):
+    """Stand-in physics: a speed that grows with mass; 'diverges' above 300 t."""
+    m = point.conditions.mass
+    if m > 300_000:
+        raise FloatingPointError("the balance diverged")
+    v = 50.0 + m / 1e4
+    return Evaluation("ok", vmca=VmcaResult("ok", "rudder_limited", v, v, v, 0.01, 0.2, 0.1, 40.0, 40.0, v / 40.0,
+                                            False, point.conditions.failed_engine, 1e5))
+
+
+def threads_of_worker(aircraft, point):
+    """Stand-in physics that reports the worker's BLAS thread setting as the speed."""
+    v = float(os.environ.get("OPENBLAS_NUM_THREADS", "0"))
+    return Evaluation("ok", vmca=VmcaResult("ok", "rudder_limited", v, v, v, 0.0, 0.0, 0.0, 1.0, 1.0, v, True,
+                                            "right_outboard", 1.0))
+
+
+def dies(aircraft, point):
+    """A worker killed in the middle of a point (out of memory, say)."""
+    os._exit(13)
+
+
+def campaign(tmp_path: Path, weights: str = "[400000 lb, 500000 lb, 600000 lb, 700000 lb]"):
+    path = tmp_path / "c.yaml"
+    path.write_text(f"format: flighttest-campaign/1\ntitle: t\naircraft: {B747}\n"
+                    f"matrices:\n  - {{kind: vmca, weight: {weights}}}\n")
+    return load_campaign(path)
+
+
+def test_batches_group_points_of_one_kind(tmp_path):
+    points = campaign(tmp_path, "{start: 400000 lb, stop: 598000 lb, step: 2000 lb}").points
+    batches = make_batches(points, workers=2)
+    assert sum(len(b) for b in batches) == 100
+    assert len(batches) == 15 and max(map(len, batches)) == 7  # ceil(100 / (8 batches x 2 workers))
+    assert [len(b) for b in make_batches(points, workers=2, batch_size=40)] == [40, 40, 20]
+
+
+def test_run_batch_stores_every_point_and_records_failures(tmp_path):
+    c = campaign(tmp_path)
+    out = tmp_path / "out"
+    (out / "points").mkdir(parents=True)
+    done = run_batch(c.aircraft, c.points, fake_vmca, str(out))
+    statuses = {d["record"]["point_id"]: d["record"]["status"] for d in done}
+    assert sorted(statuses.values()) == ["error", "ok", "ok", "ok"]
+    failed = next(d["record"] for d in done if d["record"]["status"] == "error")
+    assert failed["error"] == "FloatingPointError: the balance diverged"
+    assert sorted(p.stem for p in (out / "points").iterdir()) == sorted(statuses)
+
+
+def test_local_run_then_resume_computes_nothing_twice(tmp_path):
+    c = campaign(tmp_path)
+    first = run_campaign(c, tmp_path / "out", LocalExecutor(2), evaluate=fake_vmca)
+    assert len(first.computed) == 4 and len(first.failed) == 1
+    again = run_campaign(c, tmp_path / "out", LocalExecutor(2), evaluate=fake_vmca, resume=True)
+    assert again.reused == sorted(set(first.computed) - set(first.failed))
+    assert again.computed == first.failed  # failed points are tried again
+    manifest = json.loads((tmp_path / "out" / "manifest.json").read_text())
+    assert [len(r["computed"]) for r in manifest["runs"]] == [4, 1]
+    assert manifest["runs"][0]["finished"] and manifest["input_hashes"]
+    assert (tmp_path / "out" / "campaign.yaml").read_bytes() == c.path.read_bytes()
+
+
+def test_workers_run_with_one_blas_thread(tmp_path):
+    before = os.environ.get("OPENBLAS_NUM_THREADS")
+    outcome = run_campaign(campaign(tmp_path, "[500000 lb]"), tmp_path / "out", LocalExecutor(1),
+                           evaluate=threads_of_worker)
+    assert outcome.records[0]["vmca"]["V_mca_tas"] == 1.0
+    assert os.environ.get("OPENBLAS_NUM_THREADS") == before  # the main process is left as it was
+
+
+def test_a_dead_worker_turns_its_points_into_errors(tmp_path):
+    outcome = run_campaign(campaign(tmp_path, "[500000 lb]"), tmp_path / "out", LocalExecutor(1), evaluate=dies)
+    (record,) = outcome.records
+    assert record["status"] == "error" and record["error"].startswith("worker failed")
+
+
+@pytest.mark.slow
+def test_dask_local_cluster_gives_the_local_results(tmp_path):
+    c = campaign(tmp_path)
+    local = run_campaign(c, tmp_path / "local", LocalExecutor(2), evaluate=fake_vmca)
+    dask = run_campaign(c, tmp_path / "dask", DaskExecutor(None, 2), evaluate=fake_vmca)
+    assert (tmp_path / "local" / "results.csv").read_bytes() == (tmp_path / "dask" / "results.csv").read_bytes()
+    assert local.failed == dask.failed
