@@ -38,11 +38,11 @@ gear:
 
 propulsion:
   static_thrust: "50 kN"             # [calibrated] one AI-20M / WJ-6 with AV-68 propeller, 3169 kW [published]
-  speed_lapse: "-0.007167 s/m"          # [calibrated] propeller thrust falls with speed
+  speed_lapse: "-0.006916 s/m"          # [calibrated] propeller thrust falls with speed
   speed_lapse_2: "0 s^2/m^2"
   density_exponent: 0.8              # [estimated] turboprop
   installation_angle: "2 deg"        # [estimated]
-  spool_down_time_constant: "1.46 s"  # [calibrated] fuel cut to windmilling
+  spool_down_time_constant: "1.401 s"  # [calibrated] fuel cut to windmilling
   windmill_drag_coefficient: 0.02    # [estimated] windmilling AV-68 propeller, on wing area
 
 engines:                             # [estimated] lateral positions from the three-view drawing
@@ -60,8 +60,8 @@ aerodynamics:
     C_m_de: "-1.6 1/rad"             # [estimated]
     C_Y_beta: "-0.90 1/rad"          # [calibrated]
     C_Y_dr: "0.155 1/rad"            # [calibrated] with C_Y_beta: balance beta_k 4.3 deg
-    C_n_beta: "0.1026 1/rad"           # [calibrated]
-    C_n_dr: "-0.1853 1/rad"            # [calibrated] balance 42.2 m/s
+    C_n_beta: "0.101 1/rad"           # [calibrated]
+    C_n_dr: "-0.1874 1/rad"            # [calibrated] balance 42.2 m/s
     C_n_r: "-0.15 1/rad"             # [estimated]
     C_l_beta: "-0.10 1/rad"          # [estimated]
     C_l_dr: "0.01 1/rad"             # [estimated]
@@ -69,11 +69,11 @@ aerodynamics:
 
 controls:
   rudder_limit: "25 deg"             # [estimated]
-  rudder_time_constant: "0.347 s"      # [calibrated]
+  rudder_time_constant: "0.2925 s"      # [calibrated]
   aileron_limit: "20 deg"            # [estimated]
   aileron_time_constant: "0.1 s"     # [estimated]
   elevator_limit: "20 deg"           # [estimated]
 
 takeoff:
-  rotation_speed: "63.46 m/s"           # [calibrated] 228 km/h, in the range of the class
-  nose_wheel_load_fraction: 0.05     # [estimated] nose wheel lightly loaded (eq. 23)
+  rotation_speed: "60.67 m/s"           # [calibrated] 218 km/h, in the range of the class
+  nose_wheel_min_load: 0.03          # [estimated] N_nmin of eq. 23, fraction of the load on the wheels

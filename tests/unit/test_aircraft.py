@@ -40,7 +40,7 @@ def _line_of(text: str, needle: str) -> int:
         ("  rolling_friction: 0.02", "  rolling_friction: 0.02\n  rolling_frcition: 0.02", "gear.rolling_frcition",
          "unknown key", "rolling_frcition"),
         ('static_thrust: "50 kN"', 'static_thrust: "50 kg"', "propulsion.static_thrust", "expected a force", "static_thrust"),
-        ('C_n_dr: "-0.1853 1/rad"', "C_n_dr: -0.1853", "aerodynamics.ground_run.C_n_dr", "with units", "C_n_dr"),
+        ('C_n_dr: "-0.1874 1/rad"', "C_n_dr: -0.1874", "aerodynamics.ground_run.C_n_dr", "with units", "C_n_dr"),
     ],
 )
 def test_bad_file_names_file_line_and_field(tmp_path, text, old, new, field, expected, at):

@@ -82,7 +82,7 @@ def test_initial_acceleration_matches_hand_calculation(aircraft, cond):
     derivatives(0.0, s, False, p, model.engine_y, model.engine_lt, model.tire_slip, model.tire_K,
                 model.rudder_q, model.rudder_limit, ds, aux)
     assert ds[S.V] == pytest.approx(hand, rel=1e-12)
-    assert ds[S.CHI] == 0.0 and ds[S.R] == 0.0
+    assert ds[S.CHI] == 0.0 and abs(ds[S.R]) < 1e-15  # thrust moments cancel to rounding
     # Loads carry weight less lift and thrust lift, the nose wheel the pilot's light load.
     assert aux[A.NL] + aux[A.NR] + aux[A.NN] == pytest.approx(cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
 
