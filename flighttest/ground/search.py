@@ -114,20 +114,21 @@ def search_model(
 
     # Downward scan from just below V_R: not_parallel ... recovered ... first failure.
     V_R = float(tas_to_cas(model.p[P.VR], model.atmosphere))
-    above = lowest_pass = lower_fail = None
+    V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
+    lowest_pass = lower_fail = None
     for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):
         run = simulate(V_R - k * scan_step)
         if passes(run):
             lowest_pass = run
         elif run.summary.outcome == "not_parallel" and lowest_pass is None:
-            above = run
+            V_above = run.summary.V_ef
         else:
             lower_fail = run
             break
 
-    if lowest_pass is None and lower_fail is not None and above is not None:
+    if lowest_pass is None and lower_fail is not None:
         # Straight from not_parallel to a failure: a window, if any, is at the parallel boundary.
-        lo, hi = lower_fail.summary.V_ef, above.summary.V_ef
+        lo, hi = lower_fail.summary.V_ef, V_above
         while hi - lo > tolerance and lowest_pass is None:
             run = simulate(0.5 * (lo + hi))
             if passes(run):

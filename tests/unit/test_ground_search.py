@@ -1,0 +1,98 @@
+"""The V_MCG search (flighttest.ground.search) against brute-force scans of the same model."""
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flighttest import GroundConditions, load_aircraft
+from flighttest.ground import find_vmcg
+from flighttest.ground.parameters import build_model
+from flighttest.ground.simulate import run_model
+
+AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
+
+
+@pytest.fixture(scope="module")
+def aircraft():
+    return load_aircraft(AIRCRAFT)
+
+
+def cond(t_pd):
+    return GroundConditions(mass=54_000.0, cg=0.25, t_pd=t_pd, failed_engine="right_outboard")
+
+
+def brute_force(aircraft, conditions, step=0.05, lo=40.0):
+    """Lowest recovered engine-failure speed on a fine grid (None if none) [m/s]."""
+    model = build_model(aircraft, conditions, "right_outboard")
+    V_R = aircraft.takeoff.rotation_speed
+    for V in np.arange(lo, V_R, step):
+        if run_model(model, V, deviation_limit=conditions.deviation_limit).summary.outcome == "recovered":
+            return V
+    return None
+
+
+@pytest.mark.parametrize("scan_step", [2.0, 5.0, 10.0])
+def test_narrow_window_is_found_whatever_the_scan_step(aircraft, scan_step):
+    # At t_pd = 2.19 s the controllable speeds are a window about 0.3 m/s wide just below the
+    # speed from which the airplane lifts off before its path is parallel again.
+    result = find_vmcg(aircraft, cond(2.19), scan_step=scan_step, tolerance=0.05)
+    exact = brute_force(aircraft, cond(2.19), lo=54.0)
+    assert exact is not None
+    assert result.status == "ok"
+    assert result.window[1] - result.window[0] < 1.0
+    assert exact - 0.1 <= result.V_mcg <= exact + 0.05
+
+
+@pytest.mark.parametrize("scan_step", [2.0, 10.0])
+def test_no_false_vmcg_when_the_window_has_closed(aircraft, scan_step):
+    for t_pd in (2.2, 2.5):
+        assert brute_force(aircraft, cond(t_pd), step=0.1) is None
+        result = find_vmcg(aircraft, cond(t_pd), scan_step=scan_step)
+        assert result.status == "not_demonstrable" and result.V_mcg is None
+        assert 9.0 < result.best_d_max < math.inf
+
+
+def test_search_log_and_governing_run(aircraft):
+    result = find_vmcg(aircraft, cond(1.5), keep_histories=True)
+    speeds = [r.summary.V_ef for r in result.runs]
+    assert len(set(speeds)) == len(speeds)
+    assert result.V_mcg in speeds
+    assert all(r.history is not None for r in result.runs)
+    gov = result.governing.summary
+    assert gov.V_ef == result.V_mcg and gov.outcome == "recovered" and gov.d_max <= 9.0
+    # The speed just below the bracket fails: bisection brackets V_MCG to the tolerance.
+    below = max(s for s, r in zip(speeds, result.runs) if r.summary.outcome != "recovered" and s < result.V_mcg)
+    assert result.V_mcg - below <= result.tolerance
+    assert result.window[0] == result.V_mcg and result.window[1] > result.V_mcg
+
+
+def test_castoring_nose_wheel_lowers_vmcg(aircraft):
+    # A fixed nose wheel ahead of the CG side-slips the wrong way when the nose swings toward the
+    # failed engine and pushes it further (a forward "fin"); the main gear aft of the CG damps.
+    fixed = find_vmcg(aircraft, cond(1.5)).V_mcg
+    castoring = find_vmcg(aircraft, replace(cond(1.5), nose_wheel="castoring")).V_mcg
+    assert castoring < fixed - 1.0
+
+
+def test_main_gear_criterion_is_stricter_than_the_cg(aircraft):
+    cg = find_vmcg(aircraft, cond(1.5))
+    gear = find_vmcg(aircraft, replace(cond(1.5), deviation_at="main_gear"))
+    assert gear.V_mcg > cg.V_mcg + 1.0
+    assert gear.governing.summary.d_max_main_gear <= 9.0 < cg.governing.summary.d_max_main_gear
+
+
+def test_pedal_force_limited_rudder_raises_vmcg(aircraft):
+    from flighttest.aircraft import RudderSchedule
+
+    controls = aircraft.controls.model_copy(update={
+        "rudder_schedule": RudderSchedule(dynamic_pressure=["0 Pa", "2 kPa"], limit=["15 deg", "25 deg"])
+    })
+    limited = aircraft.model_copy(update={"controls": controls})
+    assert find_vmcg(limited, cond(1.5)).V_mcg > find_vmcg(aircraft, cond(1.5)).V_mcg + 1.0
+
+
+def test_larger_limit_lowers_vmcg(aircraft):
+    assert find_vmcg(aircraft, replace(cond(1.5), deviation_limit=12.0)).V_mcg < find_vmcg(aircraft, cond(1.5)).V_mcg
