@@ -1,0 +1,59 @@
+"""kill -9 in the middle of a run, then --resume: nothing lost, nothing computed twice."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from flighttest.campaign import load_campaign
+from flighttest.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+DEMO = ROOT / "campaigns" / "demo-matrix.yaml"
+OPTIONS = ["--jobs", "2", "--no-pdf", "--no-rerun"]
+
+
+def stored(out: Path) -> dict[str, bytes]:
+    return {p.stem: p.read_bytes() for p in (out / "points").glob("*.json")}
+
+
+def test_kill_9_then_resume_equals_a_clean_run(tmp_path):
+    out = tmp_path / "crashed"
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    process = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from flighttest.cli import main; sys.exit(main(sys.argv[1:]))",
+         "run", str(DEMO), "-o", str(out), *OPTIONS],
+        env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    n_points = len(load_campaign(DEMO).points)
+    deadline = time.monotonic() + 120
+    while (len(stored(out)) if (out / "points").is_dir() else 0) < 4:
+        assert process.poll() is None, "the run ended before it could be killed"
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGKILL)  # the run and its workers, at once
+    process.wait()
+    before = stored(out)
+    assert 4 <= len(before) < n_points
+
+    assert main(["run", str(DEMO), "-o", str(out), "--resume", *OPTIONS]) == 0
+    after = stored(out)
+    manifest = pd.read_json(out / "manifest.json", typ="series")
+    last = manifest["runs"][-1]
+    assert set(last["reused"]) == set(before)  # every point stored before the kill was kept ...
+    assert not set(last["computed"]) & set(before)  # ... and none of them computed again
+    assert set(last["computed"]) | set(before) == set(after) and len(after) == n_points
+    assert all(after[k] == v for k, v in before.items())  # the stored records are untouched
+
+    assert main(["run", str(DEMO), "-o", str(tmp_path / "clean"), *OPTIONS]) == 0
+    resumed = pd.read_parquet(out / "results.parquet")
+    clean = pd.read_parquet(tmp_path / "clean" / "results.parquet")
+    numbers = clean.select_dtypes("number").columns
+    assert resumed.drop(columns=numbers).equals(clean.drop(columns=numbers))
+    np.testing.assert_allclose(resumed[numbers].to_numpy(), clean[numbers].to_numpy(), rtol=0, atol=1e-9)
