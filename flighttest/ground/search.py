@@ -117,7 +117,7 @@ def search_model(
     V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
     lowest_pass = lower_fail = None
     for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):
-        run = simulate(V_R - k * scan_step)
+        run = simulate(round(V_R - k * scan_step, 6))
         if passes(run):
             lowest_pass = run
         elif run.summary.outcome == "not_parallel" and lowest_pass is None:
