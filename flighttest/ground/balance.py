@@ -136,7 +136,7 @@ def balance_vmcg(
 
 def _balance_one(model: GroundModel, method: str, V_max: float) -> BalanceResult:
     f = lambda V: balance_residual(model, V, method)[0]  # noqa: E731
-    speeds = np.arange(2.0, V_max + 1e-9, 1.0)
+    speeds = np.arange(2.0, V_max + 1e-9, 4.0)  # the residual is smooth: bracket coarsely, then brentq
     values = np.array([f(V) for V in speeds])
     crossing = np.nonzero((values[:-1] > 0) & (values[1:] <= 0))[0]
     if values[0] <= 0:
