@@ -1,0 +1,761 @@
+"""Time histories of a campaign's simulated runs as one Rerun recording (``.rrd``).
+
+Only reads result objects (:mod:`flighttest.results`); nothing here feeds back into the physics.
+A worker writes the points it ran to its own file with :func:`log_points`; the run merges the
+files into ``OUT/timehistories.rrd`` with :func:`merge_parts`, which also builds the default
+blueprint (:func:`default_blueprint`) from what the files contain.
+
+Layout of the recording (application id ``flighttest``, recording id = the run's id)
+-------------------------------------------------------------------------------------
+Timelines: ``sim_time`` (duration since the engine cut [s]), ``search_step`` (order in which the
+V_MCG search tried its engine-failure speeds) and ``weight_kg`` (V_MCA sweep, the weight rounded
+to 1 kg).
+
+``/points/<point_id>/summary``
+    Markdown summary of the point (static).
+``/points/<point_id>/governing/<signal>``
+    The run that sets V_MCG, every signal of :data:`SIGNALS`, on its own ``sim_time`` samples.
+``/points/<point_id>/runs/<signal>``
+    Every run of the search that kept its history (the governing one too), a series per run in
+    search order, named ``#<step> V_ef ...``; on the union of the runs' samples, NaN where a run
+    has none (after its end).
+``/points/<point_id>/limits/deviation_m``
+    The +- deviation limit as two lines over the runs' time span.
+``/points/<point_id>/search/{log,V_ef_mps,d_max_m}``
+    The search log (text), the speeds tried and d_max with the limit, on ``search_step``.
+``/points/<point_id>/world/...``
+    3D view in runway axes (x along the runway from the engine cut, y right, z down [m]):
+    ``runway`` (surface, edges, centerline, the +- limit lines), ``trajectories`` (CG paths of
+    the search in grey; the shown run's CG and main-gear tracks in color), ``airplane`` (pose
+    on ``sim_time``) with ``airplane/body``.
+``/vmca/<group>/{speeds_mps,angles_deg,log}``
+    V_MCA points on ``weight_kg``, one group per set of conditions other than the weight.
+
+The shown run of a point is its governing run; when control was not demonstrable it is the run
+with the smallest d_max (the closest attempt), and the summary says so.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pyarrow as pa
+import rerun as rr
+import rerun.blueprint as rrb
+from rerun.chunk import RrdReader
+
+from .aircraft import Aircraft
+from .results import EngineFailureRun, TimeHistory, VmcaResult, VmcgResult
+
+__all__ = [
+    "APPLICATION_ID",
+    "SIGNALS",
+    "default_blueprint",
+    "log_points",
+    "merge_parts",
+    "point_path",
+]
+
+#: Rerun application id of every flighttest recording.
+APPLICATION_ID = "flighttest"
+#: Duration timeline: time since the engine cut [s].
+SIM_TIME = "sim_time"
+#: Sequence timeline: index of a run in its V_MCG search.
+SEARCH_STEP = "search_step"
+#: Sequence timeline of the V_MCA sweeps: weight rounded to 1 kg.
+WEIGHT = "weight_kg"
+#: Width of the runway drawn in the 3D view [m] (display only: a 45 m runway, ICAO code letter E).
+RUNWAY_WIDTH = 45.0
+#: Most V_MCG points that get a tab of their own in the default blueprint; the rest are in the
+#: recording and reachable from the viewer's entity tree.
+MAX_POINT_TABS = 24
+
+_DEG = 180.0 / math.pi
+_KN = 1e-3
+_KT = 3600.0 / 1852.0
+
+_GREY = (150, 150, 150)
+_RED = (220, 50, 47)
+_BLUE = (38, 139, 210)
+_ORANGE = (203, 75, 22)
+_GREEN = (133, 153, 0)
+_VIOLET = (108, 113, 196)
+_TEAL = (42, 161, 152)
+_PALETTE = (_BLUE, _ORANGE, _GREEN, _VIOLET, _TEAL, (211, 54, 130), (181, 137, 0), (88, 110, 117))
+
+
+@dataclass(frozen=True)
+class Signal:
+    """One logged time series of an engine-failure run."""
+
+    name: str  #: entity name, with its unit
+    values: Callable[[TimeHistory], np.ndarray]  #: samples (``len(t)``, or ``len(t) x k``) in the unit
+    series: Callable[[TimeHistory], list[str]]  #: name of each component
+    color: tuple[int, int, int] | None = None  #: RGB of a one-component signal (else the palette)
+
+
+def _one(name: str) -> Callable[[TimeHistory], list[str]]:
+    return lambda h: [name]
+
+
+#: The signals logged for every run, in the units of their names (deg, kN, m, m/s).
+SIGNALS: tuple[Signal, ...] = (
+    Signal("deviation_m", lambda h: h.y, _one("CG deviation y"), _BLUE),
+    Signal("deviation_main_gear_m", lambda h: h.y_main_gear, _one("outer main gear (failed side)"), _TEAL),
+    Signal("distance_m", lambda h: h.x, _one("distance along the runway x"), _BLUE),
+    Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), lambda h: ["CAS", "ground speed V_k"]),
+    Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi]) * _DEG, lambda h: ["heading psi", "track chi"]),
+    Signal("sideslip_deg", lambda h: h.beta_k * _DEG, _one("path sideslip beta_k"), _GREEN),
+    Signal("yaw_rate_degps", lambda h: h.r * _DEG, _one("yaw rate r"), _VIOLET),
+    Signal("rudder_deg", lambda h: h.delta_r * _DEG, _one("rudder delta_r"), _BLUE),
+    Signal("aileron_deg", lambda h: h.delta_a * _DEG, _one("aileron delta_a"), _ORANGE),
+    Signal("thrust_kN", lambda h: h.thrust * _KN, lambda h: list(h.engine_names)),
+    Signal("wheel_load_kN", lambda h: np.column_stack([h.N_main_left, h.N_main_right, h.N_nose]) * _KN,
+           lambda h: ["main left", "main right", "nose"]),
+    Signal("tire_side_force_kN", lambda h: np.column_stack([h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * _KN,
+           lambda h: ["main left", "main right", "nose"]),
+)
+
+def point_path(point_id: str) -> str:
+    """Entity path of a test point, ``/points/<point_id>`` (the id escaped as one path part)."""
+    return f"/points/{rr.escape_entity_path_part(point_id)}"
+
+
+def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes]]]:
+    """Arrow type and Rerun field metadata of the components built here without the SDK's wrappers.
+
+    Taken once from columns the SDK builds, so that they are exactly what it would send.
+    """
+    out = {}
+    for archetype, fields in (
+        (rr.Scalars, {"scalars": [0.0]}),
+        (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0]}),
+        (rr.LineStrips3D, {"strips": [[[0, 0, 0], [1, 1, 1]]], "colors": [0], "radii": [1.0], "labels": ["a"]}),
+    ):
+        for column in archetype.columns(**fields).partition([1]):
+            d = column.component_descriptor()
+            meta = {b"rerun:archetype": d.archetype.encode(), b"rerun:component": d.component.encode(),
+                    b"rerun:component_type": d.component_type.encode(), b"rerun:kind": b"data"}
+            out[d.component] = (column.as_arrow_array().type, meta)
+    return out
+
+
+_TEMPLATES: dict[str, tuple[pa.DataType, dict[bytes, bytes]]] = {}
+
+
+def _rgba(colors) -> pa.Array:
+    """Opaque RGB triples (0-255) as Rerun's packed 0xRRGGBBAA colors."""
+    c = np.asarray(colors, dtype=np.uint32).reshape(-1, 3)
+    return pa.array((c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8) | 0xFF, pa.uint32())
+
+
+def _strips(strips: Sequence[np.ndarray], type_: pa.DataType) -> pa.Array:
+    """3D line strips (each ``n x 3`` [m]) as the values of a ``LineStrips3D:strips`` row."""
+    points = np.concatenate([np.asarray(st, dtype=np.float32).reshape(-1, 3) for st in strips])
+    offsets = np.concatenate([[0], np.cumsum([len(st) for st in strips])]).astype(np.int32)
+    xyz = pa.FixedSizeListArray.from_arrays(pa.array(points.ravel(), pa.float32()), type=type_.value_type)
+    return pa.ListArray.from_arrays(pa.array(offsets), xyz, type=type_)
+
+
+class _Batch:
+    """Columns of several entities on one index, sent to Rerun as a single Arrow record batch.
+
+    This is Rerun's columnar path (what ``send_columns`` does per entity) with one call per batch
+    instead of one per entity, and with the frequent components (scalars, series styles, line
+    strips) encoded here with numpy: per entity, the SDK's Python wrappers cost more than the
+    physics of a whole engine-failure run. Rerun still stores one chunk per entity.
+
+    Parameters
+    ----------
+    timeline : str, optional
+        Name of the index; None makes every column static (one row each).
+    duration : array_like, optional
+        Index values of a duration timeline [s].
+    sequence : array_like, optional
+        Index values of a sequence timeline [-].
+    """
+
+    def __init__(self, timeline: str | None = None, *, duration=None, sequence=None):
+        if not _TEMPLATES:
+            _TEMPLATES.update(_templates())
+        self.timeline = timeline
+        self.fields: list[pa.Field] = []
+        self.arrays: list[pa.Array] = []
+        if duration is not None:
+            ns = np.round(np.asarray(duration, dtype=float) * 1e9).astype(np.int64)
+            self._index(pa.array(ns, pa.duration("ns")))
+        elif sequence is not None:
+            self._index(pa.array(np.asarray(sequence, dtype=np.int64), pa.int64()))
+        self.rows = len(self.arrays[0]) if self.arrays else 1
+        self._first_row_offsets: dict[int, pa.Array] = {}
+        self._rest_null: pa.Array | None = None
+
+    def _index(self, array: pa.Array) -> None:
+        self.fields.append(pa.field(self.timeline, array.type, nullable=False))
+        self.arrays.append(array)
+
+    def _add(self, entity: str, array: pa.Array, meta: dict[bytes, bytes]) -> None:
+        if len(array) != self.rows:
+            raise ValueError(f"{entity}: {len(array)} rows for an index of {self.rows}")
+        meta = {**meta, b"rerun:entity_path": entity.encode()}
+        self.fields.append(pa.field(f"{entity}:{meta[b'rerun:component'].decode()}", array.type, metadata=meta))
+        self.arrays.append(array)
+
+    def _first_row(self, entity: str, component: str, values: pa.Array) -> None:
+        """``values`` as the batch of ``component`` in the first row, null in the others.
+
+        Series styles need no row of their own: a plot takes them from the latest row at or
+        before each sample, so giving them once at the start styles the whole series.
+        """
+        type_, meta = _TEMPLATES[component]
+        n = len(values)
+        if n not in self._first_row_offsets:
+            offsets = np.full(self.rows + 1, n, dtype=np.int32)
+            offsets[0] = 0
+            self._first_row_offsets[n] = pa.array(offsets)
+        if self._rest_null is None and self.rows > 1:
+            mask = np.ones(self.rows, dtype=bool)
+            mask[0] = False
+            self._rest_null = pa.array(mask)
+        self._add(entity, pa.ListArray.from_arrays(self._first_row_offsets[n], values, type=type_,
+                                                   mask=self._rest_null), meta)
+
+    def scalars(self, entity: str, values, *, names: Sequence[str] | None = None, colors=None,
+                widths: Sequence[float] | None = None) -> None:
+        """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``);
+        with the series' ``SeriesLines`` names, RGB colors and widths [ui points] if given."""
+        values = np.asarray(values, dtype=float)
+        k = 1 if values.ndim == 1 else values.shape[1]
+        type_, meta = _TEMPLATES["Scalars:scalars"]
+        offsets = pa.array(np.arange(0, self.rows * k + 1, k, dtype=np.int32))
+        self._add(entity, pa.ListArray.from_arrays(offsets, pa.array(values.ravel()), type=type_), meta)
+        if names is not None:
+            self._first_row(entity, "SeriesLines:names", pa.array(list(names), pa.utf8()))
+        if colors is not None:
+            self._first_row(entity, "SeriesLines:colors", _rgba(colors))
+        if widths is not None:
+            self._first_row(entity, "SeriesLines:widths", pa.array(widths, pa.float32()))
+
+    def line_strips(self, entity: str, strips: Sequence[np.ndarray], colors, radii: Sequence[float],
+                    labels: Sequence[str]) -> None:
+        """``LineStrips3D`` in one row (static batches): strips [m], RGB colors, radii [m], labels."""
+        for component, values in (
+            ("LineStrips3D:strips", _strips(strips, _TEMPLATES["LineStrips3D:strips"][0].value_type)),
+            ("LineStrips3D:colors", _rgba(colors)),
+            ("LineStrips3D:radii", pa.array(radii, pa.float32())),
+            ("LineStrips3D:labels", pa.array(list(labels), pa.utf8())),
+        ):
+            type_, meta = _TEMPLATES[component]
+            self._add(entity, pa.ListArray.from_arrays(pa.array([0, len(values)], pa.int32()), values, type=type_), meta)
+        self.archetype(entity, rr.LineStrips3D, 1, show_labels=[False])
+
+    def archetype(self, entity: str, archetype, n: int, *, mono: dict | None = None, **fields) -> None:
+        """``n`` instances of ``archetype`` in one row (static batches), built by the SDK:
+        ``fields`` hold ``n`` values each, ``mono`` the single-valued components (``fill_mode``)."""
+        columns = list(archetype.columns(**fields).partition([n]))
+        if mono:
+            columns += list(archetype.columns(**mono).partition([1]))
+        for column in columns:
+            self.component(entity, column)
+
+    def component(self, entity: str, column: rr.ComponentColumn) -> None:
+        """One component column, as the SDK built it (its rows must match the index)."""
+        d = column.component_descriptor()
+        meta = {b"rerun:component": d.component.encode(), b"rerun:kind": b"data"}
+        if d.archetype:
+            meta[b"rerun:archetype"] = d.archetype.encode()
+        if d.component_type:
+            meta[b"rerun:component_type"] = d.component_type.encode()
+        self._add(entity, column.as_arrow_array(), meta)
+
+    def send(self, rec: rr.RecordingStream) -> None:
+        """Log the batch (nothing when it holds no component)."""
+        if len(self.fields) > (1 if self.timeline else 0):
+            batch = pa.RecordBatch.from_arrays(self.arrays, schema=pa.schema(self.fields))
+            rec.send_record_batch(batch, index=[self.timeline] if self.timeline else None)
+
+
+# ---------------------------------------------------------------------------------------------
+# V_MCG points
+# ---------------------------------------------------------------------------------------------
+
+
+def _run_label(k: int, run: EngineFailureRun) -> str:
+    s = run.summary
+    return f"#{k} V_ef {s.V_ef:.2f} m/s ({s.V_ef * _KT:.1f} kt)"
+
+
+def _log_governing(batch: _Batch, prefix: str, h: TimeHistory) -> None:
+    """Every signal of the governing run, with colors, wide lines and series names."""
+    for signal in SIGNALS:
+        names = signal.series(h)
+        k = len(names)
+        colors = [signal.color] if k == 1 else [_PALETTE[j % len(_PALETTE)] for j in range(k)]
+        batch.scalars(f"{prefix}/governing/{signal.name}", signal.values(h), names=names, colors=colors,
+                      widths=[2.5] * k)
+
+
+def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]],
+              grid: np.ndarray) -> None:
+    """Every signal of every run of the search in one entity per signal, a series per run.
+
+    Series ``j`` (``j x k .. j x k + k - 1`` for a k-component signal) is the j-th run with a
+    history, in search order, on the union ``grid`` of the runs' times [s]; NaN where that run
+    has no sample. The series names carry the search step and V_ef.
+    """
+    positions = [np.searchsorted(grid, run.history.t) for _, run in runs]
+    for signal in SIGNALS:
+        blocks = [signal.values(run.history) for _, run in runs]
+        k = 1 if blocks[0].ndim == 1 else blocks[0].shape[1]
+        matrix = np.full((len(grid), k * len(runs)), np.nan)
+        names = []
+        for j, ((step, run), pos, block) in enumerate(zip(runs, positions, blocks)):
+            matrix[pos, j * k:(j + 1) * k] = block.reshape(len(pos), k)
+            label = _run_label(step, run)
+            names += [label] if k == 1 else [f"{label} {n}" for n in signal.series(run.history)]
+        batch.scalars(f"{prefix}/runs/{signal.name}", matrix, names=names)
+
+
+def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) -> _Batch:
+    """The search log as text and as scalars on ``search_step``."""
+    batch = _Batch(SEARCH_STEP, sequence=np.arange(len(result.runs)))
+    lines, levels = [], []
+    for k, run in enumerate(result.runs):
+        s = run.summary
+        text = (f"{_run_label(k, run)}: d_max {s.d_max:.2f} m (main gear {s.d_max_main_gear:.2f} m), "
+                f"{s.outcome}, ended by {s.ended_by} at {s.t_end:.2f} s")
+        if k == governing_index:
+            text += "  <- sets V_MCG"
+        lines.append(text)
+        levels.append(rr.TextLogLevel.INFO if s.outcome == "recovered" else rr.TextLogLevel.WARN)
+    for column in rr.TextLog.columns(text=lines, level=levels):
+        batch.component(f"{prefix}/search/log", column)
+    batch.scalars(f"{prefix}/search/V_ef_mps", [r.summary.V_ef for r in result.runs],
+                  names=["engine-failure speed V_ef"], colors=[_BLUE], widths=[2.0])
+    batch.scalars(f"{prefix}/search/d_max_m", [[r.summary.d_max, result.deviation_limit] for r in result.runs],
+                  names=["d_max", "deviation limit"], colors=[_ORANGE, _RED], widths=[2.0, 1.5])
+    return batch
+
+
+@dataclass(frozen=True)
+class _Airframe:
+    """Boxes of a simple airplane body and its wheel arms, in body axes about the CG [m]."""
+
+    centers: np.ndarray  #: box centers, x forward, y right, z down from the CG on the ground [m]
+    half_sizes: np.ndarray  #: box half sizes [m]
+    colors: list  #: RGB of each box
+    labels: list[str]  #: name of each box
+    main_gear: np.ndarray  #: (x, y) of the left and right main-gear contact points [m]
+
+
+def _airframe(aircraft: Aircraft, cg: float, failed_engine: str) -> _Airframe:
+    """A body of boxes scaled from the aircraft's span, stations and gear; the failed engine red.
+
+    Proportions not in the aircraft file (fuselage length 0.9 span, diameter 0.1 span, tail sizes)
+    are display choices only.
+    """
+    g, gear = aircraft.geometry, aircraft.gear
+    b, c = g.span, g.mac
+    cg_station = g.cg_station(cg)
+    h = g.cg_height
+
+    def bx(station: float) -> float:  # stations grow aft, body x forward
+        return cg_station - station
+
+    length, diameter = 0.9 * b, 0.1 * b
+    nose_tip = gear.nose_station - 0.06 * b
+    tail = nose_tip + length
+    boxes = [
+        ("fuselage", (bx(nose_tip + length / 2), 0.0, -h), (length / 2, diameter / 2, diameter / 2), (200, 205, 215)),
+        ("wing", (bx(g.lemac_station + c / 2), 0.0, -h), (c / 2, b / 2, 0.04 * c + 0.1), (170, 180, 200)),
+        ("horizontal tail", (bx(tail - 0.6 * c), 0.0, -h), (0.4 * c, 0.17 * b, 0.1), (170, 180, 200)),
+        ("fin", (bx(tail - 0.8 * c), 0.0, -h - diameter / 2 - 0.09 * b), (0.6 * c, 0.1, 0.09 * b), (170, 180, 200)),
+    ]
+    for e in aircraft.engines:
+        station = e.station if e.station is not None else g.lemac_station
+        height = e.height if e.height is not None else h
+        color = _RED if e.name == failed_engine else (90, 95, 110)
+        boxes.append((e.name, (bx(station), e.lateral, -height), (0.045 * b, 0.017 * b, 0.017 * b), color))
+    y_m = gear.main_track / 2
+    main = np.array([[bx(gear.main_station), -y_m], [bx(gear.main_station), y_m]])
+    for name, (x, y) in (("left main gear", main[0]), ("right main gear", main[1]),
+                         ("nose gear", (bx(gear.nose_station), 0.0))):
+        boxes.append((name, (x, y, -0.6), (0.6, 0.3, 0.6), (40, 40, 40)))
+    return _Airframe(centers=np.array([box[1] for box in boxes]), half_sizes=np.array([box[2] for box in boxes]),
+                     colors=[box[3] for box in boxes], labels=[box[0] for box in boxes], main_gear=main)
+
+
+def ground_track(h: TimeHistory, arm, z: float = 0.0) -> np.ndarray:
+    """Runway coordinates of a body point along a run.
+
+    Parameters
+    ----------
+    h : TimeHistory
+        The run.
+    arm : array_like
+        (x forward, y right) of the point from the CG [m].
+    z : float
+        Height coordinate to give every point, down positive [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``len(t) x 3``: x along the runway, y right of the centerline, z [m].
+    """
+    c, s = np.cos(h.psi), np.sin(h.psi)
+    return np.column_stack([h.x + arm[0] * c - arm[1] * s, h.y + arm[0] * s + arm[1] * c, np.full(len(h.t), z)])
+
+
+def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFailureRun | None,
+               airframe: _Airframe | None) -> None:
+    """Runway, ground tracks and airplane body (static); the pose is logged with the shown run."""
+    world = f"{prefix}/world"
+    static.archetype(world, rr.ViewCoordinates, 1, xyz=[rr.ViewCoordinates.FRD])
+    histories = [run.history for run in result.runs if run.history is not None]
+    if shown is not None and shown.history is not None:
+        histories.append(shown.history)
+    x_end = max([float(np.max(h.x)) for h in histories], default=1000.0) + 150.0
+    x_start = min([float(np.min(h.x)) for h in histories], default=0.0) - 150.0
+    half, limit, z = RUNWAY_WIDTH / 2, result.deviation_limit, -0.02
+    static.archetype(f"{world}/runway", rr.Boxes3D, 1, centers=[[(x_start + x_end) / 2, 0.0, 0.05]],
+                     half_sizes=[[(x_end - x_start) / 2, half, 0.05]], colors=[(70, 72, 78)],
+                     mono={"fill_mode": [rr.components.FillMode.Solid]})
+    strips = [[[x_start, y, z], [x_end, y, z]] for y in (-half, half, -limit, limit)]
+    colors, radii = [(240, 240, 240)] * 2 + [_RED] * 2, [0.3, 0.3, 0.2, 0.2]
+    dashes = [[[x0, 0.0, z], [x0 + 30.0, 0.0, z]] for x0 in np.arange(x_start, x_end - 30.0, 50.0)]
+    labels = ["runway edge"] * 2 + [f"-{limit:g} m limit", f"+{limit:g} m limit"] + ["centerline"] * len(dashes)
+    static.line_strips(f"{world}/runway", strips + dashes, colors + [(240, 240, 240)] * len(dashes),
+                       radii + [0.25] * len(dashes), labels)
+    others = [run.history for run in result.runs if run is not shown and run.history is not None]
+    strips = [np.column_stack([h.x, h.y, np.full(len(h.t), -0.1)]) for h in others]
+    colors, radii, labels = [_GREY] * len(others), [0.1] * len(others), ["CG, other run"] * len(others)
+    if shown is not None and shown.history is not None:
+        strips.append(ground_track(shown.history, (0.0, 0.0), -0.15))
+        colors, radii, labels = colors + [_BLUE], radii + [0.25], labels + ["CG"]
+        if airframe is not None:
+            strips += [ground_track(shown.history, arm, -0.15) for arm in airframe.main_gear]
+            colors, radii = colors + [_TEAL] * 2, radii + [0.2] * 2
+            labels += ["left main gear", "right main gear"]
+    if strips:
+        static.line_strips(f"{world}/trajectories", strips, colors, radii, labels)
+    if airframe is not None and shown is not None and shown.history is not None:
+        static.archetype(f"{world}/airplane/body", rr.Boxes3D, len(airframe.labels), centers=airframe.centers,
+                         half_sizes=airframe.half_sizes, colors=airframe.colors, labels=airframe.labels,
+                         mono={"fill_mode": [rr.components.FillMode.Solid], "show_labels": [False]})
+
+
+def _log_pose(batch: _Batch, prefix: str, h: TimeHistory) -> None:
+    """Pose of the airplane along a run: CG on the ground, heading psi about the down axis."""
+    half_psi = 0.5 * h.psi
+    zero = np.zeros_like(h.psi)
+    for column in rr.Transform3D.columns(translation=np.column_stack([h.x, h.y, zero]),
+                                         quaternion=np.column_stack([zero, zero, np.sin(half_psi), np.cos(half_psi)])):
+        batch.component(f"{prefix}/world/airplane", column)
+
+
+def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | None) -> str:
+    lines = [f"## {record['point_id']} — V_MCG — {record.get('label', '')}", ""]
+    if result.status == "ok":
+        lines.append(f"**V_MCG = {result.V_mcg:.2f} m/s CAS ({result.V_mcg * _KT:.1f} kt)**, d_max "
+                     f"{result.d_max:.2f} m (limit {result.deviation_limit:g} m), failed engine "
+                     f"`{result.failed_engine}`.")
+        if result.window:
+            lines.append(f"Controllable engine-failure speeds: {result.window[0]:.2f} to {result.window[1]:.2f} m/s.")
+        lines.append("The run that sets V_MCG is under `governing/`.")
+    else:
+        lines.append(f"**Control not demonstrable**: {result.reason}")
+        if shown is not None:
+            lines.append(f"Shown in 3D: the closest attempt, V_ef {shown.summary.V_ef:.2f} m/s "
+                         f"(d_max {shown.summary.d_max:.2f} m).")
+    lines += ["", f"{len(result.runs)} runs in the search (`runs/`, a series per run; log in `search/log`).",
+              "", "| condition | value |", "|---|---|"]
+    lines += [f"| {key} | {value} |" for key, value in sorted(record.get("conditions", {}).items())]
+    return "\n".join(lines)
+
+
+def _governing_index(result: VmcgResult) -> int | None:
+    """Place of the governing run in the search (the search may have re-run it with a history)."""
+    if result.governing is None:
+        return None
+    for k, run in enumerate(result.runs):
+        if run is result.governing:
+            return k
+    return next((k for k, run in enumerate(result.runs) if run.summary.V_ef == result.governing.summary.V_ef), None)
+
+
+def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) -> None:
+    prefix = point_path(record["point_id"])
+    static = _Batch()
+    governing_index = _governing_index(result)
+    governing = result.governing if result.governing is not None and result.governing.history is not None else None
+    runs = [(k, run) for k, run in enumerate(result.runs) if run.history is not None]
+    times = [run.history.t for _, run in runs] + ([governing.history.t] if governing else [])
+    if times:
+        grid = np.unique(np.concatenate(times))
+        batch = _Batch(SIM_TIME, duration=grid)
+        if runs:
+            _log_runs(batch, prefix, runs, grid)
+        limit = result.deviation_limit
+        batch.scalars(f"{prefix}/limits/deviation_m", np.tile([limit, -limit], (len(grid), 1)),
+                      names=[f"+{limit:g} m limit", f"-{limit:g} m limit"], colors=[_RED, _RED], widths=[1.5, 1.5])
+        batch.send(rec)
+    shown = governing
+    if shown is None and runs:
+        shown = min((run for _, run in runs), key=lambda run: run.summary.d_max)
+    if shown is not None:
+        batch = _Batch(SIM_TIME, duration=shown.history.t)
+        if governing is not None:
+            _log_governing(batch, prefix, governing.history)
+        _log_pose(batch, prefix, shown.history)
+        batch.send(rec)
+    if result.runs:
+        _log_search(prefix, result, governing_index).send(rec)
+    airframe = None
+    if aircraft is not None and aircraft.gear is not None:
+        cg_percent = record.get("conditions", {}).get("cg_mac_percent")
+        cg = cg_percent / 100.0 if cg_percent is not None else aircraft.aerodynamics.reference_cg
+        airframe = _airframe(aircraft, cg, result.failed_engine)
+    _log_world(static, prefix, result, shown, airframe)
+    static.archetype(f"{prefix}/summary", rr.TextDocument, 1, text=[_summary_vmcg(record, result, shown)],
+                     media_type=[rr.MediaType.MARKDOWN])
+    static.send(rec)
+
+
+# ---------------------------------------------------------------------------------------------
+# V_MCA points
+# ---------------------------------------------------------------------------------------------
+
+
+def _format_value(value) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _vmca_group(record: dict) -> tuple[str, str]:
+    """(entity path, description) of the sweep a V_MCA point belongs to: its conditions but weight."""
+    conditions = {k: v for k, v in sorted(record.get("conditions", {}).items()) if k != "weight_kg"}
+    description = ", ".join(f"{k}={_format_value(v)}" for k, v in conditions.items()) or "all"
+    return f"/vmca/{rr.escape_entity_path_part(description)}", description
+
+
+def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
+    """One sweep over weight: speeds, control angles and the branch, on ``weight_kg``."""
+    group, description = _vmca_group(entries[0][0])
+    entries = sorted(entries, key=lambda e: (e[0]["conditions"]["weight_kg"], e[0]["point_id"]))
+    batch = _Batch(WEIGHT, sequence=[int(round(record["conditions"]["weight_kg"])) for record, _ in entries])
+
+    def value(x):
+        return np.nan if x is None else float(x)
+
+    speeds = [[value(r.V_mca_cas), r.V_stall_cas, 1.13 * r.V_stall_cas] for _, r in entries]
+    angles = [[value(r.delta_r) * _DEG, value(r.delta_a) * _DEG, value(r.beta) * _DEG] for _, r in entries]
+    for name, values, names in (
+        ("speeds_mps", speeds, ["V_MCA (CAS)", "V_S (CAS)", "1.13 V_SR (CAS)"]),
+        ("angles_deg", angles, ["rudder", "aileron", "sideslip"]),
+    ):
+        batch.scalars(f"{group}/{name}", values, names=[f"{n} {description}" for n in names],
+                      colors=list(_PALETTE[:3]), widths=[2.0] * 3)
+    text = [f"{record['point_id']} {record.get('label', '')}: "
+            + (f"V_MCA {r.V_mca_cas:.2f} m/s CAS, {r.branch}, V_MCA/V_S {r.ratio_to_stall:.3f}"
+               if r.status == "ok" else f"no solution: {r.reason}")
+            for record, r in entries]
+    levels = [rr.TextLogLevel.INFO if r.status == "ok" else rr.TextLogLevel.WARN for _, r in entries]
+    for column in rr.TextLog.columns(text=text, level=levels):
+        batch.component(f"{group}/log", column)
+    batch.send(rec)
+
+
+# ---------------------------------------------------------------------------------------------
+# Files
+# ---------------------------------------------------------------------------------------------
+
+
+def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]], *,
+               aircraft: Aircraft | None = None) -> Path:
+    """Write the results of a batch of test points to one ``.rrd`` file, without a viewer.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        File to write (``OUT/rerun/part-<batch>.rrd``); replaced if it exists.
+    run_id : str
+        Recording id, the same for every part of a run so that they merge into one recording.
+    items : sequence of (dict, VmcgResult or VmcaResult or None)
+        ``(record, result)`` per point: ``record`` is the point's plain-data record (``point_id``,
+        ``kind``, ``label``, ``conditions`` with SI values and the unit in the key, as in
+        ``points/<id>.json``); ``result`` a :class:`~flighttest.results.VmcgResult` (runs with their
+        histories where kept) or a :class:`~flighttest.results.VmcaResult`, or None for a point that
+        failed (only its summary is written).
+    aircraft : flighttest.aircraft.Aircraft, optional
+        The campaign's aircraft. Its geometry draws the airplane body and the main-gear tracks in
+        the 3D view; without it the view shows the runway and the CG paths only.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
+    rec.save(path)
+    vmca_groups: dict[str, list] = {}
+    try:
+        for record, result in items:
+            if isinstance(result, VmcgResult):
+                _log_vmcg(rec, record, result, aircraft)
+            elif isinstance(result, VmcaResult):
+                vmca_groups.setdefault(_vmca_group(record)[0], []).append((record, result))
+            elif result is None:
+                text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
+                        f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
+                static = _Batch()
+                static.archetype(f"{point_path(record['point_id'])}/summary", rr.TextDocument, 1, text=[text],
+                                 media_type=[rr.MediaType.MARKDOWN])
+                static.send(rec)
+            else:
+                raise TypeError(f"point {record['point_id']}: cannot log a {type(result).__name__}")
+        for group in sorted(vmca_groups):
+            _log_vmca(rec, vmca_groups[group])
+    finally:
+        rec.flush()
+        rec.disconnect()
+    return path
+
+
+def _entity_paths(path: Path, run_id: str) -> list[str]:
+    """Entity paths of the recording in one ``.rrd``, checking it belongs to run ``run_id``."""
+    reader = RrdReader(path)
+    recordings = reader.recordings()
+    if len(recordings) != 1 or recordings[0].application_id != APPLICATION_ID or recordings[0].recording_id != run_id:
+        found = [(r.application_id, r.recording_id) for r in recordings]
+        raise ValueError(f"{path}: expected one recording ({APPLICATION_ID!r}, {run_id!r}), found {found}")
+    return reader.store().schema().entity_paths()
+
+
+def merge_parts(out_dir: str | Path, run_id: str) -> Path:
+    """Merge ``OUT/rerun/part-*.rrd`` into ``OUT/timehistories.rrd`` with the default blueprint.
+
+    Parts are read in sorted file-name order, so the same parts always give the same file. The
+    merged file is written next to its final name and moved into place, so a reader never sees a
+    half-written file. With no parts the recording holds only a note saying so (``/summary``).
+
+    Parameters
+    ----------
+    out_dir : str or pathlib.Path
+        The run directory.
+    run_id : str
+        Recording id of the run; every part must carry it.
+
+    Returns
+    -------
+    pathlib.Path
+        ``OUT/timehistories.rrd``.
+
+    Raises
+    ------
+    ValueError
+        If a part holds another recording than ``(flighttest, run_id)``.
+    """
+    out_dir = Path(out_dir)
+    parts = sorted((out_dir / "rerun").glob("part-*.rrd"))
+    entity_paths = sorted({p for part in parts for p in _entity_paths(part, run_id)})
+    final = out_dir / "timehistories.rrd"
+    tmp = final.with_name(final.name + ".tmp")
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
+    rec.save(tmp, default_blueprint=default_blueprint(entity_paths))
+    try:
+        for part in parts:
+            rec.send_chunks(RrdReader(part).stream())
+        if not parts:
+            empty = _Batch()
+            empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])
+            empty.send(rec)
+    finally:
+        rec.flush()
+        rec.disconnect()
+    os.replace(tmp, final)
+    return final
+
+
+# ---------------------------------------------------------------------------------------------
+# Blueprint
+# ---------------------------------------------------------------------------------------------
+
+_POINT = re.compile(r"^/points/((?:[^/\\]|\\.)+)/")
+
+
+def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+    """3D runway view and search log beside deviation, heading/sideslip, rudder and thrust panels."""
+    source = f"{prefix}/governing" if f"{prefix}/governing/deviation_m" in paths else f"{prefix}/runs"
+
+    def contents(*entities: str) -> list[str]:
+        return [f"+ {e}" for e in entities if e in paths]
+
+    grey = [rr.SeriesLines(colors=[_GREY], widths=[1.0])]
+    legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
+    series = rrb.Vertical(
+        rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
+                           plot_legend=rrb.PlotLegend(visible=False),
+                           contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m",
+                                             f"{source}/deviation_main_gear_m", f"{prefix}/limits/deviation_m")),
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=grey,
+                           contents=contents(f"{source}/heading_deg", f"{source}/sideslip_deg")),
+        rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: every run)", defaults=grey,
+                           plot_legend=rrb.PlotLegend(visible=False),
+                           contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/rudder_deg", f"{source}/aileron_deg")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, contents=contents(f"{source}/thrust_kN")),
+    )
+    left = rrb.Vertical(
+        rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",
+                          eye_controls=rrb.EyeControls3D(position=[-70.0, 0.0, -30.0], look_target=[60.0, 0.0, 0.0],
+                                                         eye_up=[0.0, 0.0, -1.0],
+                                                         tracking_entity=f"{prefix}/world/airplane"),
+                          line_grid=rrb.LineGrid3D(visible=False)),
+        rrb.Tabs(
+            rrb.TextDocumentView(name="summary", origin=f"{prefix}/summary"),
+            rrb.TextLogView(name="search log", origin=f"{prefix}/search/log"),
+            rrb.TimeSeriesView(name="search (timeline search_step)", origin=f"{prefix}/search"),
+        ),
+        row_shares=[3, 2],
+    )
+    return rrb.Horizontal(left, series, column_shares=[1, 1], name=name)
+
+
+def default_blueprint(entity_paths: Iterable[str]) -> rrb.Blueprint:
+    """The default layout for a recording holding ``entity_paths``.
+
+    One tab per V_MCG point (at most :data:`MAX_POINT_TABS`, in point-id order): the 3D runway
+    view with the summary and search log below it, beside the time series of lateral deviation
+    (with the limits and the other runs of the search), heading and sideslip, rudder and aileron,
+    and thrust. A last tab holds the V_MCA sweeps over weight.
+
+    Parameters
+    ----------
+    entity_paths : iterable of str
+        Entity paths of the recording (e.g. from its schema).
+    """
+    paths = set(entity_paths)
+    points = sorted({m.group(1) for p in paths if (m := _POINT.match(p)) and "/world" in p})
+    tabs = [_point_tab(f"/points/{p}", p.replace("\\", ""), paths) for p in points[:MAX_POINT_TABS]]
+    groups = sorted({p.rsplit("/", 1)[0] for p in paths if p.startswith("/vmca/") and p.endswith("/speeds_mps")})
+    if groups:
+        tabs.append(rrb.Vertical(
+            rrb.TimeSeriesView(name="V_MCA, V_S, 1.13 V_SR [m/s CAS] over weight (timeline weight_kg)",
+                               contents=[f"+ {g}/speeds_mps" for g in groups]),
+            rrb.TimeSeriesView(name="rudder, aileron, sideslip [deg] over weight",
+                               contents=[f"+ {g}/angles_deg" for g in groups]),
+            rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
+            row_shares=[2, 2, 1], name="V_MCA",
+        ))
+    timeline = SIM_TIME if points else (WEIGHT if groups else SIM_TIME)
+    root = rrb.Tabs(*tabs) if tabs else rrb.TextDocumentView(name="empty run", origin="/summary")
+    return rrb.Blueprint(root, rrb.TimePanel(timeline=timeline, state=rrb.PanelState.Collapsed),
+                         rrb.BlueprintPanel(state=rrb.PanelState.Collapsed),
+                         rrb.SelectionPanel(state=rrb.PanelState.Collapsed))

@@ -1,0 +1,313 @@
+"""Rerun log (flighttest.rerunlog): what is written reads back equal to the results.
+
+The results are synthetic (tests/rerun_fixtures.py); tests on real searches are at the end.
+Files are read back with ``rerun.chunk.RrdReader`` and checked with the ``rerun rrd`` tools.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rerun.chunk import RrdReader
+
+from flighttest import rerunlog
+from flighttest.rerunlog import SIGNALS, point_path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import rerun_fixtures as fx  # noqa: E402
+
+RERUN = str(Path(sys.executable).parent / "rerun")
+
+
+def write_run(out: Path, items, *, run_id: str = "run-1", parts: int = 1, aircraft=None) -> Path:
+    """Log ``items`` split over ``parts`` part files, as workers would, and merge them."""
+    for k in range(parts):
+        rerunlog.log_points(out / "rerun" / f"part-{k:03d}.rrd", run_id, items[k::parts],
+                            aircraft=fx.aircraft() if aircraft is None else aircraft)
+    return rerunlog.merge_parts(out, run_id)
+
+
+class Recording:
+    """Every chunk of an .rrd's recording, by entity path."""
+
+    def __init__(self, path: Path):
+        self.chunks: dict[str, list] = {}
+        for chunk in RrdReader(path).store().stream().to_chunks():
+            self.chunks.setdefault(chunk.entity_path, []).append(chunk)
+
+    def column(self, entity: str, component: str, timeline: str | None = None):
+        """(times, values) of one component over all temporal chunks of ``entity``, by time.
+
+        Times are seconds for ``sim_time``, integers for sequence timelines; values a list with one
+        entry per row (None where the row has no value).
+        """
+        times, values = [], []
+        for chunk in self.chunks.get(entity, []):
+            if chunk.is_static or (timeline and timeline not in chunk.timeline_names):
+                continue
+            batch = chunk.to_record_batch()
+            names = batch.schema.names
+            if component not in names:
+                continue
+            tl = timeline or next(n for n in names if n in chunk.timeline_names)
+            t = batch.column(names.index(tl))
+            times += [x.value / 1e9 if hasattr(x, "value") else x.as_py() for x in t] if tl == "sim_time" else t.to_pylist()
+            values += batch.column(names.index(component)).to_pylist()
+        order = np.argsort(times, kind="stable")
+        return np.asarray(times)[order], [values[i] for i in order]
+
+    def scalars(self, entity: str, timeline: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(times, rows x k values) of ``entity``'s Scalars."""
+        t, v = self.column(entity, "Scalars:scalars", timeline)
+        return t, np.array(v, dtype=float)
+
+    def static(self, entity: str, component: str):
+        """The static value (a list of instances) of one component."""
+        for chunk in self.chunks.get(entity, []):
+            batch = chunk.to_record_batch()
+            if chunk.is_static and component in batch.schema.names:
+                return batch.column(batch.schema.names.index(component)).to_pylist()[-1]
+        raise KeyError(f"{entity}: no static {component}")
+
+
+@pytest.fixture(scope="module")
+def campaign(tmp_path_factory):
+    """The synthetic campaign written in two parts and merged, and its items."""
+    out = tmp_path_factory.mktemp("run")
+    items = fx.campaign_items()
+    return write_run(out, items, parts=2), items
+
+
+@pytest.fixture(scope="module")
+def recording(campaign):
+    return Recording(campaign[0])
+
+
+def vmcg_items(items):
+    return [(record, result) for record, result in items if record["kind"] == "vmcg"]
+
+
+def test_governing_run_equals_its_time_history(campaign, recording):
+    for record, result in vmcg_items(campaign[1]):
+        if result.governing is None:
+            continue
+        h = result.governing.history
+        for signal in SIGNALS:
+            t, values = recording.scalars(f"{point_path(record['point_id'])}/governing/{signal.name}")
+            np.testing.assert_allclose(t, h.t, rtol=0, atol=1e-9)  # sim_time is stored in ns
+            expected = signal.values(h)
+            np.testing.assert_array_equal(values.reshape(expected.shape), expected, err_msg=signal.name)
+
+
+def test_signal_units(campaign, recording):
+    """Angles are logged in degrees, forces in kN, as their names say."""
+    record, result = vmcg_items(campaign[1])[0]
+    h, prefix = result.governing.history, point_path(record["point_id"])
+    _, rudder = recording.scalars(f"{prefix}/governing/rudder_deg")
+    np.testing.assert_allclose(rudder[:, 0], np.degrees(h.delta_r), rtol=1e-15)
+    _, thrust = recording.scalars(f"{prefix}/governing/thrust_kN")
+    np.testing.assert_allclose(thrust * 1000, h.thrust, rtol=1e-15)
+    assert thrust.shape == (len(h.t), 4)
+
+
+def test_every_run_of_every_search_has_every_signal(campaign, recording):
+    for record, result in vmcg_items(campaign[1]):
+        prefix = point_path(record["point_id"])
+        for signal in SIGNALS:
+            t, matrix = recording.scalars(f"{prefix}/runs/{signal.name}")
+            k = signal.values(result.runs[0].history).reshape(len(result.runs[0].history.t), -1).shape[1]
+            assert matrix.shape == (len(t), k * len(result.runs)), signal.name
+            for j, run in enumerate(result.runs):
+                h = run.history
+                rows = np.searchsorted(np.round(t * 1e9), np.round(h.t * 1e9))  # sim_time is stored in ns
+                np.testing.assert_allclose(t[rows], h.t, atol=1e-9)
+                logged = matrix[rows, j * k:(j + 1) * k]
+                np.testing.assert_array_equal(logged, signal.values(h).reshape(len(h.t), k), err_msg=signal.name)
+                after = np.setdiff1d(np.arange(len(t)), rows)
+                assert np.all(np.isnan(matrix[after, j * k:(j + 1) * k])), "NaN where a run has no sample"
+
+
+def test_run_series_are_named_by_step_and_speed(campaign, recording):
+    record, result = vmcg_items(campaign[1])[0]
+    _, names = recording.column(f"{point_path(record['point_id'])}/runs/deviation_m", "SeriesLines:names")
+    assert names[0] == [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
+                        for k, r in enumerate(result.runs)]
+    assert all(n is None for n in names[1:]), "the style is given once, in the first row"
+
+
+def test_deviation_limits(campaign, recording):
+    record, result = vmcg_items(campaign[1])[0]
+    t, limits = recording.scalars(f"{point_path(record['point_id'])}/limits/deviation_m")
+    np.testing.assert_array_equal(limits, np.tile([9.0, -9.0], (len(t), 1)))
+    assert t[0] == 0.0 and t[-1] == pytest.approx(max(r.history.t[-1] for r in result.runs))
+
+
+def test_search_log(campaign, recording):
+    record, result = vmcg_items(campaign[1])[0]
+    prefix = point_path(record["point_id"])
+    steps, text = recording.column(f"{prefix}/search/log", "TextLog:text", "search_step")
+    assert list(steps) == list(range(len(result.runs)))
+    governing = [k for k, r in enumerate(result.runs) if r is result.governing]
+    assert [k for k, line in enumerate(text) if "sets V_MCG" in line[0]] == governing
+    assert "V_ef 52.50 m/s" in text[governing[0]][0] and "recovered" in text[governing[0]][0]
+    steps, levels = recording.column(f"{prefix}/search/log", "TextLog:level", "search_step")
+    assert [lv[0] for lv in levels] == ["INFO" if r.summary.outcome == "recovered" else "WARN" for r in result.runs]
+    _, speeds = recording.scalars(f"{prefix}/search/V_ef_mps", "search_step")
+    np.testing.assert_array_equal(speeds[:, 0], [r.summary.V_ef for r in result.runs])
+    _, d_max = recording.scalars(f"{prefix}/search/d_max_m", "search_step")
+    np.testing.assert_array_equal(d_max, [[r.summary.d_max, 9.0] for r in result.runs])
+
+
+def test_pose_follows_the_governing_run(campaign, recording):
+    record, result = vmcg_items(campaign[1])[0]
+    h, prefix = result.governing.history, point_path(record["point_id"])
+    _, translation = recording.column(f"{prefix}/world/airplane", "Transform3D:translation")
+    _, quaternion = recording.column(f"{prefix}/world/airplane", "Transform3D:quaternion")
+    np.testing.assert_allclose(np.array([row[0] for row in translation]), np.column_stack([h.x, h.y, 0 * h.x]),
+                               atol=1e-3)  # float32
+    q = np.array([row[0] for row in quaternion])
+    np.testing.assert_allclose(2 * np.arctan2(q[:, 2], q[:, 3]), h.psi, atol=1e-6)
+    assert np.all(q[:, :2] == 0), "heading only: a rotation about the down axis"
+
+
+def test_main_gear_track_agrees_with_the_history(campaign, recording):
+    """The right (failed-side) main-gear track drawn from the aircraft's geometry is y_main_gear."""
+    record, result = vmcg_items(campaign[1])[0]
+    h = result.governing.history
+    world = f"{point_path(record['point_id'])}/world"
+    labels = recording.static(f"{world}/trajectories", "LineStrips3D:labels")
+    strips = recording.static(f"{world}/trajectories", "LineStrips3D:strips")
+    right = np.array(strips[labels.index("right main gear")])
+    np.testing.assert_allclose(right[:, 1], h.y_main_gear, atol=1e-4)
+    cg = np.array(strips[labels.index("CG")])
+    np.testing.assert_allclose(cg[:, :2], np.column_stack([h.x, h.y]), atol=1e-4)
+    assert labels.count("CG, other run") == len(result.runs) - 1
+    body = recording.static(f"{world}/airplane/body", "Boxes3D:labels")
+    assert {"fuselage", "wing", "right_outboard", "nose gear"} <= set(body)
+
+
+def test_runway_is_static_with_the_limit_lines(recording):
+    labels = recording.static("/points/p001/world/runway", "LineStrips3D:labels")
+    strips = recording.static("/points/p001/world/runway", "LineStrips3D:strips")
+    lines = {label: np.array(strip) for label, strip in zip(labels, strips)}
+    assert lines["+9 m limit"][0, 1] == 9.0 and lines["-9 m limit"][0, 1] == -9.0
+    assert sorted(abs(np.array(strip)[0, 1]) for label, strip in zip(labels, strips) if label == "runway edge") == [22.5, 22.5]
+    assert labels.count("centerline") > 5
+    assert all(c.is_static for c in recording.chunks["/points/p001/world/runway"])
+
+
+def test_not_demonstrable_point(recording):
+    """No governing run: every run is logged and the closest attempt is shown and said to be."""
+    prefix = "/points/p003"
+    assert not any(path.startswith(f"{prefix}/governing") for path in recording.chunks)
+    _, matrix = recording.scalars(f"{prefix}/runs/deviation_m")
+    assert matrix.shape[1] == 3
+    summary = recording.static(f"{prefix}/summary", "TextDocument:text")[0]
+    assert "not demonstrable" in summary and "V_ef 68.00 m/s" in summary
+    assert f"{prefix}/world/airplane" in recording.chunks
+
+
+def test_vmca_sweeps_over_weight(campaign, recording):
+    vmca = [(record, result) for record, result in campaign[1] if record["kind"] == "vmca"]
+    groups = sorted({path.rsplit("/", 1)[0] for path in recording.chunks if path.startswith("/vmca/")})
+    assert len(groups) == 2, "one sweep per altitude"
+    for group in groups:
+        altitude = 0.0 if "altitude_m=0," in group else 1000.0
+        points = sorted((r for r in vmca if r[0]["conditions"]["altitude_m"] == altitude),
+                        key=lambda r: r[0]["conditions"]["weight_kg"])
+        weights, speeds = recording.scalars(f"{group}/speeds_mps", "weight_kg")
+        assert list(weights) == [40000, 47000, 54000]
+        np.testing.assert_array_equal(speeds, [[r.V_mca_cas, r.V_stall_cas, 1.13 * r.V_stall_cas] for _, r in points])
+        _, angles = recording.scalars(f"{group}/angles_deg", "weight_kg")
+        np.testing.assert_allclose(angles, np.degrees([[r.delta_r, r.delta_a, r.beta] for _, r in points]), rtol=1e-15)
+
+
+def test_failed_point_gets_a_summary(tmp_path):
+    record = {**fx.vmcg_record("p9"), "status": "error", "error": "ValueError: boom"}
+    path = rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(record, None)])
+    assert "ValueError: boom" in Recording(path).static("/points/p9/summary", "TextDocument:text")[0]
+
+
+def test_unknown_result_is_refused(tmp_path):
+    with pytest.raises(TypeError, match="p1: cannot log a dict"):
+        rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), {})])
+
+
+def test_without_aircraft_no_body_but_cg_paths(tmp_path):
+    path = rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), fx.vmcg_result())])
+    rec = Recording(path)
+    assert "/points/p1/world/airplane/body" not in rec.chunks
+    labels = rec.static("/points/p1/world/trajectories", "LineStrips3D:labels")
+    assert "CG" in labels and "right main gear" not in labels
+
+
+def test_histories_not_kept(tmp_path):
+    """Runs without histories: only the search log and the governing run."""
+    result = fx.vmcg_result(keep_histories=False)
+    governing = fx.run(52.5, 8.9, "recovered")  # the search re-runs the governing point with a history
+    result = dataclasses.replace(result, governing=governing)
+    rec = Recording(rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), result)]))
+    assert "/points/p1/runs/deviation_m" not in rec.chunks
+    _, dev = rec.scalars("/points/p1/governing/deviation_m")
+    np.testing.assert_array_equal(dev[:, 0], governing.history.y)
+    _, text = rec.column("/points/p1/search/log", "TextLog:text", "search_step")
+    assert "sets V_MCG" in text[4][0], "found by its speed"
+
+
+def test_rrd_verify(campaign):
+    proc = subprocess.run([RERUN, "rrd", "verify", str(campaign[0])], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_merged_file_is_one_recording_with_a_blueprint(campaign):
+    reader = RrdReader(campaign[0])
+    assert [(r.application_id, r.recording_id) for r in reader.recordings()] == [("flighttest", "run-1")]
+    assert len(reader.blueprints()) == 1
+    origins = set()
+    for chunk in RrdReader(campaign[0]).stream(store=reader.blueprints()[0]).to_chunks():
+        batch = chunk.to_record_batch()
+        for name in batch.schema.names:
+            if name.endswith(":space_origin"):
+                origins.update(v[0] for v in batch.column(batch.schema.names.index(name)).to_pylist() if v)
+    assert {"/points/p001/world", "/points/p002/world", "/points/p003/world", "/points/p001/summary"} <= origins
+
+
+@pytest.mark.parametrize("parts", [1, 3])
+def test_two_writes_compare_equal(tmp_path, parts):
+    """Same results in the same parts, written twice: ``rerun rrd compare`` finds the files equal."""
+    items = fx.campaign_items()
+    a = write_run(tmp_path / "a", items, parts=parts)
+    b = write_run(tmp_path / "b", items, parts=parts)
+    proc = subprocess.run([RERUN, "rrd", "compare", str(a), str(b)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+
+
+def test_parts_merge_into_the_same_sweeps(tmp_path, recording):
+    """A V_MCA sweep spread over parts (one point per part, as the runner writes) reads back whole."""
+    items = fx.campaign_items()
+    merged = Recording(write_run(tmp_path, items, parts=len(items)))
+    for group in {p for p in recording.chunks if p.startswith("/vmca/")}:
+        for entity in ("speeds_mps", "angles_deg"):
+            if group.endswith(entity):
+                np.testing.assert_array_equal(merged.scalars(group, "weight_kg")[1],
+                                              recording.scalars(group, "weight_kg")[1])
+
+
+def test_merge_rejects_a_part_of_another_run(tmp_path):
+    rerunlog.log_points(tmp_path / "rerun" / "part-a.rrd", "run-1", fx.campaign_items()[:1])
+    rerunlog.log_points(tmp_path / "rerun" / "part-b.rrd", "run-2", fx.campaign_items()[:1])
+    with pytest.raises(ValueError, match="part-b.rrd: expected one recording"):
+        rerunlog.merge_parts(tmp_path, "run-1")
+    assert not (tmp_path / "timehistories.rrd").exists()
+
+
+def test_merge_without_parts_says_so(tmp_path):
+    path = rerunlog.merge_parts(tmp_path, "run-1")
+    assert [r.recording_id for r in RrdReader(path).recordings()] == ["run-1"]
+    assert "No point" in Recording(path).static("/summary", "TextDocument:text")[0]
+    assert subprocess.run([RERUN, "rrd", "verify", str(path)], capture_output=True).returncode == 0
