@@ -1,0 +1,166 @@
+"""Render a run directory's report: context -> figures -> HTML (jinja2) -> PDF (WeasyPrint).
+
+The HTML is self-contained (CSS and SVG figures inline, nothing fetched) and the PDF is made from
+the same HTML. Templates ship inside the package (``flighttest/report/templates``) and are found
+through :class:`jinja2.PackageLoader`, from a checkout or an installed wheel alike; autoescaping
+is on, so text from input files (a campaign title, a point label) is shown, never run.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from pathlib import Path
+
+import jinja2
+import pandas as pd
+from markupsafe import Markup
+
+from .context import build_context
+from .figures import figure_matrix, figure_search, figure_vmca, figure_vmcg_point, to_svg
+
+__all__ = ["render_report", "render_html", "make_figures", "write_pdf"]
+
+
+def _num(value, digits: int = 1, sign: bool = False, general: bool = False) -> str:
+    """Format a number for a table: fixed ``digits`` (thousands separated), or ``general`` to
+    ``digits`` significant figures; an em dash for a missing value."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "—"
+    if general:
+        return f"{value:.{digits}g}"
+    text = f"{value:{'+' if sign else ''},.{digits}f}"
+    return "0" if text in ("-0", "+0") and digits == 0 else text
+
+
+@functools.cache
+def _environment() -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.PackageLoader("flighttest.report", "templates"),
+        autoescape=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    env.filters["num"] = _num
+    return env
+
+
+def make_figures(context: dict) -> dict:
+    """Every figure of the report as an inline SVG string.
+
+    Parameters
+    ----------
+    context : dict
+        From :func:`flighttest.report.context.build_context`.
+
+    Returns
+    -------
+    dict
+        ``details`` (point_id -> SVG), ``matrix`` (SVG or None) and ``vmca`` (one SVG per sweep).
+    """
+    details = {}
+    for d in context["details"]:
+        if d["history_path"]:
+            fig = figure_vmcg_point(d, pd.read_parquet(d["history_path"]))
+        else:
+            fig = figure_search(d)
+        details[d["point_id"]] = to_svg(fig, d["point_id"])
+    return {
+        "details": details,
+        "matrix": to_svg(figure_matrix(context["matrix"]), "matrix") if context["matrix"] else None,
+        "vmca": [to_svg(figure_vmca(group), f"vmca-{i}") for i, group in enumerate(context["vmca"])],
+    }
+
+
+def render_html(context: dict, figures: dict) -> str:
+    """The report as one self-contained HTML document.
+
+    Parameters
+    ----------
+    context : dict
+        From :func:`flighttest.report.context.build_context`.
+    figures : dict
+        From :func:`make_figures`; the SVG strings are inlined as they are (they come from
+        matplotlib, which escapes the text it writes).
+    """
+    safe = {
+        "details": {k: Markup(v) for k, v in figures["details"].items()},
+        "matrix": Markup(figures["matrix"]) if figures["matrix"] else None,
+        "vmca": [Markup(v) for v in figures["vmca"]],
+    }
+    return _environment().get_template("report.html.j2").render(**context, figures=safe)
+
+
+def write_pdf(html: str, path: str | Path, base_dir: str | Path) -> Path:
+    """Print ``html`` to an A4 PDF with WeasyPrint.
+
+    Only ``file:`` and ``data:`` URLs may be fetched, and a resource that fails stops the
+    rendering (``weasyprint.urls.FatalURLFetchingError``) instead of leaving a hole in the PDF.
+
+    Parameters
+    ----------
+    html : str
+        The document from :func:`render_html`.
+    path : str or Path
+        The PDF to write.
+    base_dir : str or Path
+        Directory relative URLs resolve against (the run directory).
+    """
+    import weasyprint
+
+    fetcher = weasyprint.URLFetcher(allowed_protocols={"file", "data"}, fail_on_errors=True)
+    document = weasyprint.HTML(string=html, base_url=Path(base_dir).resolve().as_uri() + "/", url_fetcher=fetcher)
+    document.write_pdf(str(path))
+    return Path(path)
+
+
+def render_report(out_dir: str | Path, pdf: bool = True) -> dict:
+    """Render ``report.html`` (and ``report.pdf``) of a run directory from its stored results.
+
+    Nothing is recomputed: the report reads ``points/``, ``histories/``, ``manifest.json`` and the
+    stored input files. The figures are also written to ``figures/`` as SVG.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        The run directory.
+    pdf : bool
+        Also write ``report.pdf``.
+
+    Returns
+    -------
+    dict
+        ``html``, ``pdf`` (None when not written) and ``figures`` (list of paths).
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        If ``out_dir`` is not a readable run directory.
+    """
+    out = Path(out_dir)
+    context = build_context(out)
+    figures = make_figures(context)
+    figure_dir = out / "figures"
+    figure_dir.mkdir(exist_ok=True)
+    written = []
+    named = {f"point-{k}": v for k, v in figures["details"].items()}
+    if figures["matrix"]:
+        named["matrix"] = figures["matrix"]
+    named.update({f"vmca-{i}": svg for i, svg in enumerate(figures["vmca"])})
+    for name, svg in named.items():
+        path = figure_dir / f"{name}.svg"
+        path.write_text(svg, encoding="utf-8")
+        written.append(path)
+    html = render_html(context, figures)
+    html_path = out / "report.html"
+    tmp = html_path.with_suffix(".html.tmp")
+    tmp.write_text(html, encoding="utf-8")
+    tmp.replace(html_path)
+    pdf_path = None
+    if pdf:
+        tmp_pdf = out / "report.pdf.tmp"
+        write_pdf(html, tmp_pdf, out)
+        pdf_path = out / "report.pdf"
+        tmp_pdf.replace(pdf_path)
+    return {"html": html_path, "pdf": pdf_path, "figures": written}

@@ -1,0 +1,131 @@
+"""The report context as data: values, units and statuses from a synthetic run directory."""
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import report_fixtures as fx  # noqa: E402
+
+from flighttest.errors import InputError  # noqa: E402
+from flighttest.report.context import DETAIL_MAX, build_context, governing_points, load_records  # noqa: E402
+
+KT = 1852.0 / 3600.0
+
+
+@pytest.fixture(scope="module")
+def context(tmp_path_factory):
+    return build_context(fx.huang_table1_run(tmp_path_factory.mktemp("run") / "huang"))
+
+
+def test_table1_rows_follow_t_pd_with_dynamic_balance_and_difference(context):
+    rows = context["table1"]["rows"]
+    assert [r["t_pd_s"] for r in rows] == [1.0, 1.5, 2.0, 2.5]
+    for row, (t_pd, v) in zip(rows, fx.TABLE1.items()):
+        assert row["dynamic_mps"] == v
+        assert row["balance_mps"] == pytest.approx(fx.BALANCE_VMCG)
+        assert row["beta_k_deg"] == pytest.approx(fx.BALANCE_BETA_K_DEG)
+        if v is None:
+            assert row["status"] == "not_demonstrable" and row["diff_mps"] is None and row["dynamic_kt"] is None
+            assert "no controllable window" in row["status_text"]
+        else:
+            assert row["status"] == "ok"
+            assert row["diff_mps"] == pytest.approx(v - fx.BALANCE_VMCG)
+            # knots are exact conversions of the CAS in m/s (1 kt = 1852/3600 m/s)
+            assert row["dynamic_kt"] == pytest.approx(v / KT, rel=1e-12)
+            assert row["diff_kt"] == pytest.approx((v - fx.BALANCE_VMCG) / KT, rel=1e-9)
+
+
+def test_criteria_give_limits_and_the_governing_vef(context):
+    c = context["criteria"]
+    assert c["deviation_limits_m"] == [9.0]
+    assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / 0.3048)
+    assert c["pedal_force_N"] == 667.0 and c["pedal_force_lbf"] == pytest.approx(149.95, abs=0.01)
+    assert c["banks_deg"] == [5.0] and c["vsr_factor"] == 1.13
+    assert c["vef_min_mps"] == 50.1  # 25.107(e): V_EF >= the highest V_MCG
+
+
+def test_cover_carries_title_aircraft_version_and_input_hashes(context):
+    assert context["title"] == "HUANG 2011 Table 1 (synthetic)"
+    cover = context["cover"]
+    assert cover["aircraft_name"].startswith("HUANG 2011 example")
+    assert cover["run_date"] == "2026-01-15"
+    assert {h["name"] for h in cover["hashes"]} == {"campaign sha256", "aircraft sha256"}
+    assert cover["n_vmcg"] == 4 and cover["n_vmca"] == 6
+    assert cover["status_counts"] == {"not_demonstrable": 1, "ok": 9}
+
+
+def test_details_for_every_point_of_a_small_campaign(context):
+    details = context["details"]
+    assert [d["t_pd_s"] for d in details] == [1.0, 1.5, 2.0, 2.5]
+    ok = details[1]
+    assert ok["vmcg_mps"] == 39.8 and ok["history_path"] and ok["window_mps"] == [39.8, 55.0]
+    assert {r["outcome"] for r in ok["runs"]} == {"recovered", "exceeded", "not_parallel"}
+    nd = details[3]
+    assert nd["status"] == "not_demonstrable" and nd["vmcg_mps"] is None and nd["history_path"] is None
+
+
+def test_vmca_branches_crossover_and_stall_check(context):
+    (group,) = context["vmca"]
+    assert [b["branch"] for b in group["branches"]] == ["rudder_limited", "aileron_limited"]
+    x = group["crossover"]
+    assert x["below_lb"] == pytest.approx(600e3) and x["above_lb"] == pytest.approx(620e3)
+    rows = group["rows"]
+    assert rows[0]["weight_lb"] == pytest.approx(440e3)
+    assert rows[0]["vmca_ktas"] == pytest.approx(163.0)
+    assert rows[0]["ratio_to_stall"] == pytest.approx(163.0 / 118.0)
+    assert rows[0]["meets_113_vsr"] is False and rows[-1]["meets_113_vsr"] is True
+    assert group["n_fail_113"] == sum(r["meets_113_vsr"] is False for r in rows)
+    assert set(group["sweep"][0]) >= {"weight_kg", "weight_lb", "branch", "vmca_kt", "vstall_kt", "status"}
+
+
+def test_aircraft_data_as_given_and_in_si(context):
+    rows = {(r["section"], r["name"]): r for r in context["aircraft"]["rows"]}
+    assert rows[("mass", "reference_mass")]["given"] == "54 t"
+    assert rows[("mass", "reference_mass")]["si"] == 54000.0 and rows[("mass", "reference_mass")]["unit"] == "kg"
+    cn = rows[("aerodynamics", "ground_run.C_n_dr")]
+    assert cn["si"] == pytest.approx(-0.0022 * 180 / math.pi) and cn["unit"] == "1/rad"
+
+
+def test_matrix_summaries_and_governing_points(tmp_path):
+    ctx = build_context(fx.matrix_run(tmp_path / "m", n_weights=3, n_cg=2, t_pds=(1.0, 2.5), n_altitudes=2))
+    m = ctx["matrix"]
+    assert [f["key"] for f in m["factors"]] == ["weight_kg", "cg_mac_percent", "t_pd_s", "altitude_m"]
+    assert m["column"]["key"] == "t_pd_s" and m["column"]["values"] == [1.0, 2.5]
+    assert len(m["tables"]) == 2 and len(m["tables"][0]["rows"]) == 6  # per altitude: weight x CG
+    # the lightest weight at t_pd 2.5 s is not demonstrable: its configuration has no V_MCG
+    governing = {(g["conditions"][3], g["conditions"][2]): g for g in m["governing"]}
+    assert len(governing) == 4
+    assert governing[(2.5, 0.0)]["status"] == "not_demonstrable"
+    g = governing[(1.0, 0.0)]
+    assert g["status"] == "ok" and g["n_points"] == 6
+    assert g["vmcg_mps"] == pytest.approx(round(30.0 + 0.1 * (20.0 - 25.0) - 2e-4 * (45e3 - 54e3), 1))  # lightest, aftmost CG
+    assert len(ctx["details"]) <= DETAIL_MAX
+
+
+def test_governing_point_is_highest_vmcg_per_configuration():
+    def rec(pid, w, v, status="ok"):
+        return {"point_id": pid, "status": status, "conditions": {"weight_kg": w, "t_pd_s": 1.0},
+                "vmcg": {"V_mcg": v}}
+
+    g = governing_points([rec("a", 40e3, 40.0), rec("b", 50e3, 38.0)])
+    assert [v["point_id"] for v in g.values()] == ["a"]
+    g = governing_points([rec("a", 40e3, 40.0), rec("b", 50e3, None, "not_demonstrable")])
+    assert [v["status"] for v in g.values()] == ["not_demonstrable"]
+
+
+def test_missing_or_invalid_run_directory_is_an_input_error(tmp_path):
+    with pytest.raises(InputError, match="no such run directory"):
+        load_records(tmp_path / "nothing")
+    with pytest.raises(InputError, match="no point records"):
+        load_records(tmp_path)
+    (tmp_path / "points").mkdir()
+    (tmp_path / "points" / "x.json").write_text("{not json")
+    with pytest.raises(InputError, match="not valid JSON"):
+        load_records(tmp_path)
+    (tmp_path / "points" / "x.json").write_text(json.dumps({"point_id": "x"}))
+    with pytest.raises(InputError, match="lacks kind, status"):
+        load_records(tmp_path)
