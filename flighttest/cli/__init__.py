@@ -22,7 +22,7 @@ __all__ = ["main", "CommandError", "SUBCOMMANDS"]
 #: Subcommand modules (``flighttest.cli.<name>``), in the order of ``--help``.
 SUBCOMMANDS = ("run", "check", "report", "view")
 #: Subcommands whose modules come with later issues; skipped while they are absent.
-PENDING = frozenset({"report", "view"})
+PENDING = frozenset({"view"})
 
 
 class CommandError(Exception):
