@@ -12,7 +12,9 @@ from dataclasses import dataclass
 from typing import Literal
 
 from .aircraft import Aircraft
+from .air import vmca
 from .campaign import TestPoint
+from .ground import balance_vmcg, find_vmcg
 from .results import BalanceResult, VmcaResult, VmcgResult
 
 __all__ = ["Evaluation", "evaluate_point"]
@@ -57,12 +59,8 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint) -> Evaluation:
         Exceptions from the physics propagate: the runner records them as ``status: error``.
     """
     if point.kind == "vmcg":
-        from .ground import balance_vmcg, find_vmcg
-
         vmcg = find_vmcg(aircraft, point.conditions)
         balance = balance_vmcg(aircraft, point.conditions)
         return Evaluation("ok" if vmcg.status == "ok" else "not_demonstrable", vmcg=vmcg, balance=balance)
-    from .air import vmca
-
     result = vmca(aircraft, point.conditions)
     return Evaluation("ok" if result.status == "ok" else "not_demonstrable", vmca=result)

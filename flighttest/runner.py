@@ -25,10 +25,11 @@ import math
 import multiprocessing
 import os
 import platform
+import shutil
 import sys
 import time
 import uuid
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Protocol, Sequence
@@ -403,11 +404,12 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
     -------
     RunOutcome
     """
+    wall = time.perf_counter()
+    created = not Path(out_dir).exists()
     run = RunDirectory.prepare(out_dir, force=force, resume=resume)
     executor = executor or LocalExecutor()
     previous = run.read_manifest() if resume else None
     run_id = (previous or {}).get("run_id") or uuid.uuid4().hex
-    run.copy_inputs(campaign.path, campaign.aircraft_path)
 
     reused = {}
     if resume:
@@ -417,40 +419,44 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                 reused[point.point_id] = record
     todo = [p for p in campaign.points if p.point_id not in reused]
 
-    manifest = {
-        "format": "flighttest-manifest/1",
-        "run_id": run_id,
-        "title": campaign.title,
-        "campaign": {"path": str(campaign.path), "sha256": campaign.campaign_sha256},
-        "aircraft": {"path": str(campaign.aircraft_path), "sha256": campaign.aircraft_sha256,
-                     "name": campaign.aircraft.name},
-        "versions": _versions(),
-        "input_hashes": {p.point_id: p.input_hash for p in sorted(campaign.points, key=lambda p: p.point_id)},
-        "runs": list((previous or {}).get("runs", [])),
-    }
-    entry = {"command": list(command) if command is not None else list(sys.argv), "executor": executor.name,
-             "workers": executor.workers, "started": _now(), "finished": None, "wall_s": None,
-             "computed": [], "reused": sorted(reused), "failed": [], "timings_s": {}}
-    manifest["runs"].append(entry)
-    run.write_manifest(manifest)
-
-    wall = time.perf_counter()
     records = dict(reused)
     timings: dict[str, float] = {}
-    if todo:
-        with executor:
-            batches = make_batches(todo, executor.workers, batch_size)
-            entry["batches"] = len(batches)
-            tasks = [(campaign.aircraft, batch, evaluate, str(run.path), run_id if rerun else None)
-                     for batch in batches]
-            with make_progress(len(todo), progress_stream) as progress:
-                for i, done, exc in executor.map_unordered(run_batch, tasks):
-                    if exc is not None:  # the worker itself failed (killed, out of memory, ...)
-                        done = [_stored_or_failed(run, point, exc) for point in batches[i]]
-                    for item in done:
-                        records[item["record"]["point_id"]] = item["record"]
-                        timings[item["record"]["point_id"]] = item["seconds"]
-                    progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
+    with ExitStack() as stack:
+        if todo:
+            try:
+                stack.enter_context(executor)
+            except BaseException:  # e.g. no scheduler at that address: leave no half-made folder
+                if created:
+                    shutil.rmtree(run.path, ignore_errors=True)
+                raise
+        run.copy_inputs(campaign.path, campaign.aircraft_path)
+        manifest = {
+            "format": "flighttest-manifest/1",
+            "run_id": run_id,
+            "title": campaign.title,
+            "campaign": {"path": str(campaign.path), "sha256": campaign.campaign_sha256},
+            "aircraft": {"path": str(campaign.aircraft_path), "sha256": campaign.aircraft_sha256,
+                         "name": campaign.aircraft.name},
+            "versions": _versions(),
+            "input_hashes": {p.point_id: p.input_hash for p in sorted(campaign.points, key=lambda p: p.point_id)},
+            "runs": list((previous or {}).get("runs", [])),
+        }
+        batches = make_batches(todo, executor.workers, batch_size)
+        entry = {"command": list(command) if command is not None else list(sys.argv), "executor": executor.name,
+                 "workers": executor.workers, "batches": len(batches), "started": _now(), "finished": None,
+                 "wall_s": None, "computed": [], "reused": sorted(reused), "failed": [], "timings_s": {}}
+        manifest["runs"].append(entry)
+        run.write_manifest(manifest)
+
+        tasks = [(campaign.aircraft, batch, evaluate, str(run.path), run_id if rerun else None) for batch in batches]
+        with make_progress(len(todo), progress_stream) as progress:
+            for i, done, exc in executor.map_unordered(run_batch, tasks) if tasks else ():
+                if exc is not None:  # the worker itself failed (killed, out of memory, ...)
+                    done = [_stored_or_failed(run, point, exc) for point in batches[i]]
+                for item in done:
+                    records[item["record"]["point_id"]] = item["record"]
+                    timings[item["record"]["point_id"]] = item["seconds"]
+                progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
     ordered = [records[p.point_id] for p in sorted(campaign.points, key=lambda p: p.point_id)]
     run.write_results(ordered)
     if rerun:
