@@ -53,7 +53,7 @@ _CONDITIONS: dict[str, tuple[str, str, Any, int]] = {
     "failed_engine": ("Failed engine", "", None, 0),
     "wind_speed_mps": ("Wind", "kt", "kt", 1),
     "wind_from_deg": ("Wind from", "deg", None, 0),
-    "rolling_friction": ("Rolling friction", "-", None, 3),
+    "rolling_friction": ("Rolling friction", "", None, 3),
     "nose_wheel": ("Nose wheel", "", None, 0),
     "rotation_speed_mps": ("V_R", "KCAS", "kt", 1),
     "deviation_limit_m": ("Deviation limit", "m", None, 2),

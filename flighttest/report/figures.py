@@ -23,6 +23,7 @@ matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 __all__ = [
     "STYLE",
@@ -103,6 +104,8 @@ def _kt_axis(ax, axis: str = "x"):
         sec = ax.secondary_yaxis("right", functions=functions)
         sec.set_ylabel("[kt]", fontsize=7)
     sec.tick_params(labelsize=6.5)
+    sec_axis = sec.xaxis if axis == "x" else sec.yaxis
+    sec_axis.set_major_locator(MaxNLocator(nbins=6, integer=True))
     return sec
 
 
@@ -125,8 +128,10 @@ def plot_lateral_deviation(history, deviation_limit: float = 9.0, ax=None):
     ax = _axes(ax)
     x, y = history["x_m"].to_numpy(), history["y_m"].to_numpy()
     ax.plot(x, y, label="CG")
+    drawn = [y]
     if "y_main_gear_m" in history:
-        ax.plot(x, history["y_main_gear_m"].to_numpy(), color="#5d6d7e", linewidth=0.8, label="outer main gear")
+        drawn.append(history["y_main_gear_m"].to_numpy())
+        ax.plot(x, drawn[-1], color="#5d6d7e", linewidth=0.8, label="outer main gear")
     side = 1.0 if y[np.argmax(np.abs(y))] >= 0 else -1.0
     ax.axhline(side * deviation_limit, **LIMIT_STYLE, label=f"{deviation_limit:g} m limit")
     i = int(np.argmax(np.abs(y)))
@@ -134,7 +139,8 @@ def plot_lateral_deviation(history, deviation_limit: float = 9.0, ax=None):
     ax.annotate(f"d_max {abs(y[i]):.2f} m", (x[i], y[i]), textcoords="offset points", xytext=(-4, -11 * side - 2),
                 ha="right", fontsize=7)
     lo, hi = sorted([0.0, side * deviation_limit * 1.25])
-    ax.set_ylim(min(lo, float(np.min(y)) * 1.1), max(hi, float(np.max(y)) * 1.1))
+    every = np.concatenate(drawn)
+    ax.set_ylim(min(lo, float(np.min(every)) * 1.1), max(hi, float(np.max(every)) * 1.1))
     ax.set_xlabel("distance from engine cut x [m]")
     ax.set_ylabel("lateral deviation y [m] (right +)")
     ax.set_title("Lateral deviation from the centerline")
