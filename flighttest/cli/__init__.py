@@ -21,10 +21,6 @@ __all__ = ["main", "CommandError", "SUBCOMMANDS"]
 
 #: Subcommand modules (``flighttest.cli.<name>``), in the order of ``--help``.
 SUBCOMMANDS = ("run", "check", "report", "view")
-#: Subcommands whose modules come with later issues; skipped while they are absent.
-PENDING = frozenset({"view"})
-
-
 class CommandError(Exception):
     """A failure the user can act on, with the exit status to return (2: input or usage)."""
 
@@ -34,15 +30,7 @@ class CommandError(Exception):
 
 
 def _subcommand_modules():
-    modules = []
-    for name in SUBCOMMANDS:
-        try:
-            modules.append(importlib.import_module(f"{__name__}.{name}"))
-        except ModuleNotFoundError as exc:
-            if name in PENDING and exc.name == f"{__name__}.{name}":
-                continue
-            raise
-    return modules
+    return [importlib.import_module(f"{__name__}.{name}") for name in SUBCOMMANDS]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -15,10 +15,10 @@ completed; see the ``message`` column), 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 
 from ..campaign import load_campaign
+from ..report import render_report
 from ..runner import DaskExecutor, LocalExecutor, run_campaign
 from . import CommandError
 
@@ -58,37 +58,20 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(handler=run)
 
 
-def _hook(module: str, name: str):
-    """``module.name``, or None while that module is not part of the installation."""
-    try:
-        return getattr(importlib.import_module(module), name, None)
-    except ModuleNotFoundError as exc:
-        if exc.name == module:
-            return None
-        raise
-
-
 def run(args) -> int:
     campaign = load_campaign(args.campaign)
     if args.scheduler or args.executor == "dask":
         executor = DaskExecutor(args.scheduler, args.jobs)
     else:
         executor = LocalExecutor(args.jobs)
-    rerun = not args.no_rerun and _hook("flighttest.rerunlog", "log_points") is not None
-    if not args.no_rerun and not rerun:
-        print("note: the Rerun log is not part of this installation yet (flighttest.rerunlog); skipped",
-              file=sys.stderr)
     try:
         outcome = run_campaign(campaign, args.output, executor, resume=args.resume, force=args.force,
-                               rerun=rerun, batch_size=args.batch_size, command=["flighttest", *args.argv])
+                               rerun=not args.no_rerun, batch_size=args.batch_size,
+                               command=["flighttest", *args.argv])
     except OSError as exc:  # e.g. a Dask scheduler that cannot be reached, an unwritable folder
         raise CommandError(f"{type(exc).__name__}: {exc}") from None
 
-    render_report = _hook("flighttest.report", "render_report")
-    if render_report is not None:
-        render_report(outcome.run.path, pdf=not args.no_pdf)
-    else:
-        print("note: the report is not part of this installation yet (flighttest.report); skipped", file=sys.stderr)
+    render_report(outcome.run.path, pdf=not args.no_pdf)
 
     n, failed = len(outcome.records), outcome.failed
     not_demonstrable = sum(r["status"] == "not_demonstrable" for r in outcome.records)

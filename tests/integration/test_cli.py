@@ -11,7 +11,7 @@ import pytest
 
 import flighttest.cli.run as cli_run
 from flighttest import __version__
-from flighttest.cli import main
+from flighttest.cli import SUBCOMMANDS, main
 from flighttest.runner import run_campaign
 from flighttest.store import RESULT_COLUMNS
 
@@ -44,10 +44,10 @@ def test_version(capsys):
     assert capsys.readouterr().out.strip() == f"flighttest {__version__}"
 
 
-@pytest.mark.parametrize("command", ["run", "check"])
+@pytest.mark.parametrize("command", SUBCOMMANDS)
 def test_help_of_each_subcommand(command, capsys):
     assert main([command, "--help"]) == 0
-    assert "Exit status" in capsys.readouterr().out or command == "check"
+    assert f"usage: flighttest {command}" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("argv", [[], ["fly"], ["run", "c.yaml"], ["run", "c.yaml", "-o", "x", "--jobs", "0"],
@@ -91,8 +91,7 @@ def test_several_mistakes_are_reported_in_one_pass(capsys):
 
 def test_run_huang_table1(tmp_path, capsys):
     out = tmp_path / "huang"
-    assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--jobs", "2",
-                 "--no-pdf", "--no-rerun"]) == 0
+    assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--jobs", "2", "--no-pdf"]) == 0
     results = pd.read_csv(out / "results.csv")
     assert tuple(results.columns) == RESULT_COLUMNS
     assert results["point_id"].tolist() == sorted(results["point_id"])
@@ -105,7 +104,10 @@ def test_run_huang_table1(tmp_path, capsys):
         assert (out / "points" / f"{point_id}.json").is_file()
     for point_id in ok["point_id"]:
         assert (out / "histories" / f"{point_id}.parquet").is_file()
-    assert {"manifest.json", "campaign.yaml", "aircraft.yaml", "results.parquet"} <= {p.name for p in out.iterdir()}
+    assert {"manifest.json", "campaign.yaml", "aircraft.yaml", "results.parquet", "timehistories.rrd",
+            "report.html"} <= {p.name for p in out.iterdir()}
+    assert "report.pdf" not in {p.name for p in out.iterdir()}
+    assert sorted(p.name for p in (out / "rerun").iterdir()) == [f"part-{i}.rrd" for i in results["point_id"]]
     # the folder is not overwritten without a flag
     capsys.readouterr()
     assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--no-pdf", "--no-rerun"]) == 2
