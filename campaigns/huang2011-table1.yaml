@@ -7,8 +7,8 @@
 format: flighttest-campaign/1
 title: HUANG 2011 Table 1 - V_MCG against pilot delay
 description: >
-  Reproduction of Table 1 of Huang, Wang and Jia, "Research on the minimum control speed on the
-  ground of aircraft", Procedia Engineering 17 (2011).
+  Reproduction of Table 1 of Huang, Wang and Jia, "A Method to Calculate the Aircraft Ground
+  Minimum Control Speed Based on Mathematical Simulation", Procedia Engineering (ISAA 2011).
 aircraft: aircraft/huang2011-4eng.yaml
 defaults:
   weight: 54 t                  # the paper's takeoff mass (the aircraft's reference mass)
