@@ -15,6 +15,7 @@ to 1 kg).
     Markdown summary of the point (static).
 ``/points/<point_id>/governing/<signal>``
     The run that sets V_MCG, every signal of :data:`SIGNALS`, on its own ``sim_time`` samples.
+    When control was not demonstrable, ``closest/<signal>`` holds the closest attempt instead.
 ``/points/<point_id>/runs/<signal>``
     Every run of the search that kept its history (the governing one too), a series per run in
     search order, named ``#<step> V_ef ...``; on the union of the runs' samples, NaN where a run
@@ -31,16 +32,18 @@ to 1 kg).
 ``/vmca/<group>/{speeds_mps,angles_deg,log}``
     V_MCA points on ``weight_kg``, one group per set of conditions other than the weight.
 
-The shown run of a point is its governing run; when control was not demonstrable it is the run
-with the smallest d_max (the closest attempt), and the summary says so.
+The shown run of a point (in color in the plots, and in 3D) is its governing run; when control
+was not demonstrable it is the closest attempt: the run that came back parallel with the smallest
+d_max, else the last run tried. The summary says which.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -136,7 +139,7 @@ def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes]]]:
     out = {}
     for archetype, fields in (
         (rr.Scalars, {"scalars": [0.0]}),
-        (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0]}),
+        (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0], "visible_series": [True]}),
         (rr.LineStrips3D, {"strips": [[[0, 0, 0], [1, 1, 1]]], "colors": [0], "radii": [1.0], "labels": ["a"]}),
     ):
         for column in archetype.columns(**fields).partition([1]):
@@ -228,9 +231,9 @@ class _Batch:
                                                    mask=self._rest_null), meta)
 
     def scalars(self, entity: str, values, *, names: Sequence[str] | None = None, colors=None,
-                widths: Sequence[float] | None = None) -> None:
+                widths: Sequence[float] | None = None, visible: Sequence[bool] | None = None) -> None:
         """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``);
-        with the series' ``SeriesLines`` names, RGB colors and widths [ui points] if given."""
+        with the series' ``SeriesLines`` names, RGB colors, widths [ui points] and visibility if given."""
         values = np.asarray(values, dtype=float)
         k = 1 if values.ndim == 1 else values.shape[1]
         type_, meta = _TEMPLATES["Scalars:scalars"]
@@ -242,6 +245,8 @@ class _Batch:
             self._first_row(entity, "SeriesLines:colors", _rgba(colors))
         if widths is not None:
             self._first_row(entity, "SeriesLines:widths", pa.array(widths, pa.float32()))
+        if visible is not None:
+            self._first_row(entity, "SeriesLines:visible_series", pa.array(visible, pa.bool_()))
 
     def line_strips(self, entity: str, strips: Sequence[np.ndarray], colors, radii: Sequence[float],
                     labels: Sequence[str]) -> None:
@@ -292,35 +297,37 @@ def _run_label(k: int, run: EngineFailureRun) -> str:
     return f"#{k} V_ef {s.V_ef:.2f} m/s ({s.V_ef * _KT:.1f} kt)"
 
 
-def _log_governing(batch: _Batch, prefix: str, h: TimeHistory) -> None:
-    """Every signal of the governing run, with colors, wide lines and series names."""
+def _log_shown(batch: _Batch, prefix: str, h: TimeHistory) -> None:
+    """Every signal of the shown run under ``prefix``, with colors, wide lines and series names."""
     for signal in SIGNALS:
         names = signal.series(h)
         k = len(names)
         colors = [signal.color] if k == 1 else [_PALETTE[j % len(_PALETTE)] for j in range(k)]
-        batch.scalars(f"{prefix}/governing/{signal.name}", signal.values(h), names=names, colors=colors,
-                      widths=[2.5] * k)
+        batch.scalars(f"{prefix}/{signal.name}", signal.values(h), names=names, colors=colors, widths=[2.5] * k)
 
 
-def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]],
-              grid: np.ndarray) -> None:
+def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]], grid: np.ndarray,
+              shown_step: int | None, shown_as: str) -> None:
     """Every signal of every run of the search in one entity per signal, a series per run.
 
     Series ``j`` (``j x k .. j x k + k - 1`` for a k-component signal) is the j-th run with a
     history, in search order, on the union ``grid`` of the runs' times [s]; NaN where that run
-    has no sample. The series names carry the search step and V_ef.
+    has no sample. The series names carry the search step and V_ef. The series of the shown run
+    (search step ``shown_step``) start hidden: it is drawn in color from ``<shown_as>/``, which
+    they would cover.
     """
     positions = [np.searchsorted(grid, run.history.t) for _, run in runs]
+    labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
     for signal in SIGNALS:
         blocks = [signal.values(run.history) for _, run in runs]
         k = 1 if blocks[0].ndim == 1 else blocks[0].shape[1]
         matrix = np.full((len(grid), k * len(runs)), np.nan)
-        names = []
-        for j, ((step, run), pos, block) in enumerate(zip(runs, positions, blocks)):
+        for j, (pos, block) in enumerate(zip(positions, blocks)):
             matrix[pos, j * k:(j + 1) * k] = block.reshape(len(pos), k)
-            label = _run_label(step, run)
-            names += [label] if k == 1 else [f"{label} {n}" for n in signal.series(run.history)]
-        batch.scalars(f"{prefix}/runs/{signal.name}", matrix, names=names)
+        series = signal.series(runs[0][1].history)
+        names = labels if k == 1 else [f"{label} {n}" for label in labels for n in series]
+        visible = [step != shown_step for step, _ in runs for _ in range(k)]
+        batch.scalars(f"{prefix}/runs/{signal.name}", matrix, names=names, visible=visible)
 
 
 def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) -> _Batch:
@@ -472,12 +479,23 @@ def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | No
     else:
         lines.append(f"**Control not demonstrable**: {result.reason}")
         if shown is not None:
-            lines.append(f"Shown in 3D: the closest attempt, V_ef {shown.summary.V_ef:.2f} m/s "
-                         f"(d_max {shown.summary.d_max:.2f} m).")
-    lines += ["", f"{len(result.runs)} runs in the search (`runs/`, a series per run; log in `search/log`).",
-              "", "| condition | value |", "|---|---|"]
+            lines.append(f"Shown in color and in 3D (`closest/`): V_ef {shown.summary.V_ef:.2f} m/s, "
+                         f"d_max {shown.summary.d_max:.2f} m, {shown.summary.outcome} "
+                         f"(ended by {shown.summary.ended_by}).")
+    kept = sum(run.history is not None for run in result.runs)
+    lines += ["", f"{len(result.runs)} runs in the search (log in `search/log`), {kept} with their time history "
+              "(in `runs/`, a series per run).", "", "| condition | value |", "|---|---|"]
     lines += [f"| {key} | {value} |" for key, value in sorted(record.get("conditions", {}).items())]
     return "\n".join(lines)
+
+
+def _closest_attempt(runs: list[tuple[int, EngineFailureRun]]) -> EngineFailureRun | None:
+    """When control was not demonstrated: the run that came back parallel with the smallest d_max,
+    else (no run came back parallel before liftoff) the last run tried."""
+    parallel = [run for _, run in runs if run.summary.ended_by == "parallel"]
+    if parallel:
+        return min(parallel, key=lambda run: run.summary.d_max)
+    return runs[-1][1] if runs else None
 
 
 def _governing_index(result: VmcgResult) -> int | None:
@@ -496,23 +514,24 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
     governing_index = _governing_index(result)
     governing = result.governing if result.governing is not None and result.governing.history is not None else None
     runs = [(k, run) for k, run in enumerate(result.runs) if run.history is not None]
+    shown = governing if governing is not None else _closest_attempt(runs)
+    if governing is not None:
+        shown_step, shown_as = governing_index, "governing"
+    else:
+        shown_step, shown_as = next((k for k, run in runs if run is shown), None), "closest"
     times = [run.history.t for _, run in runs] + ([governing.history.t] if governing else [])
     if times:
         grid = np.unique(np.concatenate(times))
         batch = _Batch(SIM_TIME, duration=grid)
         if runs:
-            _log_runs(batch, prefix, runs, grid)
+            _log_runs(batch, prefix, runs, grid, shown_step, shown_as)
         limit = result.deviation_limit
         batch.scalars(f"{prefix}/limits/deviation_m", np.tile([limit, -limit], (len(grid), 1)),
                       names=[f"+{limit:g} m limit", f"-{limit:g} m limit"], colors=[_RED, _RED], widths=[1.5, 1.5])
         batch.send(rec)
-    shown = governing
-    if shown is None and runs:
-        shown = min((run for _, run in runs), key=lambda run: run.summary.d_max)
     if shown is not None:
         batch = _Batch(SIM_TIME, duration=shown.history.t)
-        if governing is not None:
-            _log_governing(batch, prefix, governing.history)
+        _log_shown(batch, f"{prefix}/{shown_as}", shown.history)
         _log_pose(batch, prefix, shown.history)
         batch.send(rec)
     if result.runs:
@@ -642,6 +661,9 @@ def _entity_paths(path: Path, run_id: str) -> list[str]:
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     """Merge ``OUT/rerun/part-*.rrd`` into ``OUT/timehistories.rrd`` with the default blueprint.
 
+    The blueprint names each point's tab by its label, read from the point records
+    ``OUT/points/<point_id>.json`` (the point id where there is no record).
+
     Parts are read in sorted file-name order, so the same parts always give the same file. The
     merged file is written next to its final name and moved into place, so a reader never sees a
     half-written file. With no parts the recording holds only a note saying so (``/summary``).
@@ -666,10 +688,14 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     out_dir = Path(out_dir)
     parts = sorted((out_dir / "rerun").glob("part-*.rrd"))
     entity_paths = sorted({p for part in parts for p in _entity_paths(part, run_id)})
+    labels = {}
+    for record_file in sorted((out_dir / "points").glob("*.json")):
+        record = json.loads(record_file.read_text())
+        labels[point_path(record["point_id"])] = record.get("label") or record["point_id"]
     final = out_dir / "timehistories.rrd"
     tmp = final.with_name(final.name + ".tmp")
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
-    rec.save(tmp, default_blueprint=default_blueprint(entity_paths))
+    rec.save(tmp, default_blueprint=default_blueprint(entity_paths, labels))
     try:
         for part in parts:
             rec.send_chunks(RrdReader(part).stream())
@@ -693,7 +719,8 @@ _POINT = re.compile(r"^/points/((?:[^/\\]|\\.)+)/")
 
 def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     """3D runway view and search log beside deviation, heading/sideslip, rudder and thrust panels."""
-    source = f"{prefix}/governing" if f"{prefix}/governing/deviation_m" in paths else f"{prefix}/runs"
+    source = next((f"{prefix}/{name}" for name in ("governing", "closest") if f"{prefix}/{name}/deviation_m" in paths),
+                  f"{prefix}/runs")
 
     def contents(*entities: str) -> list[str]:
         return [f"+ {e}" for e in entities if e in paths]
@@ -728,22 +755,32 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     return rrb.Horizontal(left, series, column_shares=[1, 1], name=name)
 
 
-def default_blueprint(entity_paths: Iterable[str]) -> rrb.Blueprint:
+def _natural_key(text: str) -> list:
+    """Sort key that orders the numbers inside a text by value ("t_pd 2 s" before "t_pd 10 s")."""
+    return [(0, float(part), "") if i % 2 else (1, 0.0, part) for i, part in enumerate(re.split(r"(\d+(?:\.\d+)?)", text))]
+
+
+def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | None = None) -> rrb.Blueprint:
     """The default layout for a recording holding ``entity_paths``.
 
-    One tab per V_MCG point (at most :data:`MAX_POINT_TABS`, in point-id order): the 3D runway
-    view with the summary and search log below it, beside the time series of lateral deviation
-    (with the limits and the other runs of the search), heading and sideslip, rudder and aileron,
-    and thrust. A last tab holds the V_MCA sweeps over weight.
+    One tab per V_MCG point (at most :data:`MAX_POINT_TABS`, in natural order of their labels):
+    the 3D runway view with the summary and search log below it, beside the time series of lateral
+    deviation (with the limits and every run of the search), heading and sideslip, rudder and
+    aileron, and thrust. A last tab holds the V_MCA sweeps over weight.
 
     Parameters
     ----------
     entity_paths : iterable of str
         Entity paths of the recording (e.g. from its schema).
+    labels : mapping of str to str, optional
+        Tab name of each point, by its entity path (:func:`point_path`); default the point id.
     """
     paths = set(entity_paths)
-    points = sorted({m.group(1) for p in paths if (m := _POINT.match(p)) and "/world" in p})
-    tabs = [_point_tab(f"/points/{p}", p.replace("\\", ""), paths) for p in points[:MAX_POINT_TABS]]
+    labels = dict(labels or {})
+    prefixes = {f"/points/{m.group(1)}" for p in paths if (m := _POINT.match(p)) and "/world" in p}
+    named = {prefix: labels.get(prefix) or prefix.removeprefix("/points/").replace("\\", "") for prefix in prefixes}
+    order = sorted(prefixes, key=lambda prefix: (_natural_key(named[prefix]), prefix))
+    tabs = [_point_tab(prefix, named[prefix], paths) for prefix in order[:MAX_POINT_TABS]]
     groups = sorted({p.rsplit("/", 1)[0] for p in paths if p.startswith("/vmca/") and p.endswith("/speeds_mps")})
     if groups:
         tabs.append(rrb.Vertical(
@@ -754,7 +791,7 @@ def default_blueprint(entity_paths: Iterable[str]) -> rrb.Blueprint:
             rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
             row_shares=[2, 2, 1], name="V_MCA",
         ))
-    timeline = SIM_TIME if points else (WEIGHT if groups else SIM_TIME)
+    timeline = SIM_TIME if prefixes else (WEIGHT if groups else SIM_TIME)
     root = rrb.Tabs(*tabs) if tabs else rrb.TextDocumentView(name="empty run", origin="/summary")
     return rrb.Blueprint(root, rrb.TimePanel(timeline=timeline, state=rrb.PanelState.Collapsed),
                          rrb.BlueprintPanel(state=rrb.PanelState.Collapsed),

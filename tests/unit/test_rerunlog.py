@@ -136,8 +136,11 @@ def test_run_series_are_named_by_step_and_speed(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
     _, names = recording.column(f"{point_path(record['point_id'])}/runs/deviation_m", "SeriesLines:names")
     assert names[0] == [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
+                        + (" (shown: see governing/)" if r is result.governing else "")
                         for k, r in enumerate(result.runs)]
     assert all(n is None for n in names[1:]), "the style is given once, in the first row"
+    _, visible = recording.column(f"{point_path(record['point_id'])}/runs/deviation_m", "SeriesLines:visible_series")
+    assert visible[0] == [r is not result.governing for r in result.runs], "the governing run is drawn from governing/"
 
 
 def test_deviation_limits(campaign, recording):
@@ -201,15 +204,26 @@ def test_runway_is_static_with_the_limit_lines(recording):
     assert all(c.is_static for c in recording.chunks["/points/p001/world/runway"])
 
 
-def test_not_demonstrable_point(recording):
-    """No governing run: every run is logged and the closest attempt is shown and said to be."""
+def test_not_demonstrable_point(campaign, recording):
+    """No governing run: every run is logged, and the closest attempt is shown and said to be."""
     prefix = "/points/p003"
+    result = campaign[1][2][1]
     assert not any(path.startswith(f"{prefix}/governing") for path in recording.chunks)
     _, matrix = recording.scalars(f"{prefix}/runs/deviation_m")
     assert matrix.shape[1] == 3
+    # no run came back parallel: the last one tried is shown
+    _, closest = recording.scalars(f"{prefix}/closest/deviation_m")
+    np.testing.assert_array_equal(closest[:, 0], result.runs[-1].history.y)
     summary = recording.static(f"{prefix}/summary", "TextDocument:text")[0]
-    assert "not demonstrable" in summary and "V_ef 68.00 m/s" in summary
+    assert "not demonstrable" in summary.lower() and "V_ef 68.00 m/s" in summary
     assert f"{prefix}/world/airplane" in recording.chunks
+
+
+def test_closest_attempt_is_the_best_parallel_run():
+    runs = [(0, fx.run(40.0, 14.0, "exceeded")), (1, fx.run(45.0, 11.0, "exceeded")), (2, fx.run(60.0, 0.2, "not_parallel"))]
+    runs = [(k, dataclasses.replace(r, summary=dataclasses.replace(r.summary, ended_by="parallel")) if k < 2 else r)
+            for k, r in runs]
+    assert rerunlog._closest_attempt(runs) is runs[1][1], "smallest d_max of the runs that came back parallel"
 
 
 def test_vmca_sweeps_over_weight(campaign, recording):
@@ -311,3 +325,45 @@ def test_merge_without_parts_says_so(tmp_path):
     assert [r.recording_id for r in RrdReader(path).recordings()] == ["run-1"]
     assert "No point" in Recording(path).static("/summary", "TextDocument:text")[0]
     assert subprocess.run([RERUN, "rrd", "verify", str(path)], capture_output=True).returncode == 0
+
+
+# --- real searches: the example four-engine aircraft (HUANG 2011) ------------------------------
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
+
+
+@pytest.fixture(scope="module")
+def real(tmp_path_factory):
+    from flighttest.aircraft import load_aircraft
+    from flighttest.conditions import GroundConditions
+    from flighttest.ground import find_vmcg
+
+    aircraft = load_aircraft(EXAMPLE)
+    conditions = GroundConditions(mass=54000, cg=0.25, t_pd=1.5, failed_engine="right_outboard")
+    result = find_vmcg(aircraft, conditions, keep_histories=True)
+    record = {"point_id": "real", "kind": "vmcg", "status": result.status, "label": "t_pd 1.5 s",
+              "conditions": {"weight_kg": 54000.0, "cg_mac_percent": 25.0, "t_pd_s": 1.5}}
+    out = tmp_path_factory.mktemp("real")
+    rerunlog.log_points(out / "rerun" / "part-real.rrd", "real", [(record, result)], aircraft=aircraft)
+    return Recording(rerunlog.merge_parts(out, "real")), result
+
+
+def test_real_search_reads_back_equal(real):
+    recording, result = real
+    assert result.status == "ok" and result.governing is not None
+    h = result.governing.history
+    for signal in SIGNALS:
+        t, values = recording.scalars(f"/points/real/governing/{signal.name}")
+        np.testing.assert_allclose(t, h.t, rtol=0, atol=1e-9)
+        np.testing.assert_array_equal(values.reshape(signal.values(h).shape), signal.values(h), err_msg=signal.name)
+    _, matrix = recording.scalars("/points/real/runs/deviation_m")
+    assert matrix.shape[1] == len(result.runs)
+
+
+def test_real_main_gear_track_matches_the_physics(real):
+    """The failed-side main-gear track drawn from the aircraft's gear geometry is the simulation's y_main_gear."""
+    recording, result = real
+    labels = recording.static("/points/real/world/trajectories", "LineStrips3D:labels")
+    strips = recording.static("/points/real/world/trajectories", "LineStrips3D:strips")
+    right = np.array(strips[labels.index("right main gear")])
+    np.testing.assert_allclose(right[:, 1], result.governing.history.y_main_gear, atol=1e-3)  # float32

@@ -1,0 +1,90 @@
+"""Cost of the Rerun log against the physics it records, per V_MCG point.
+
+Points are drawn evenly from the 1,000-point campaign of ``bench_campaign.py`` (the example
+four-engine aircraft over 10 weights x 5 CG positions x 5 pilot delays x 4 runway altitudes,
+critical engine). For each point: ``find_vmcg(..., keep_histories=True)`` (what the log needs),
+then ``log_points`` of its result into its own part file with the aircraft, as a worker does;
+at the end ``merge_parts`` of all the parts, whose time is shared over the points.
+
+The same is done with ``keep_histories=False`` (only the governing run has a history, what the
+runner's evaluator asks for today). Prints, per mode, the runs and samples logged and
+``log_ms=<per point> compute_ms=<per point> ratio=<log/compute>``; the last line is the full
+search log.
+
+    .venv/bin/python benchmarks/bench_rerunlog.py [--points N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # run from a checkout without installing the package
+
+from flighttest import rerunlog  # noqa: E402
+from flighttest.aircraft import load_aircraft  # noqa: E402
+from flighttest.conditions import GroundConditions  # noqa: E402
+from flighttest.ground import find_vmcg  # noqa: E402
+
+MATRIX = list(itertools.product(
+    [40e3 + 2e3 * i for i in range(10)],  # weight [kg]
+    [0.15, 0.20, 0.25, 0.30, 0.35],  # CG [fraction of MAC]
+    [1.0, 1.25, 1.5, 1.75, 2.0],  # t_pd [s]
+    [0.0, 609.6, 1219.2, 1828.8],  # altitude [m] (0 to 6000 ft)
+))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--points", type=int, default=100, help="points drawn from the 1,000 (default 100)")
+    args = parser.parse_args(argv)
+    aircraft = load_aircraft(ROOT / "campaigns" / "aircraft" / "huang2011-4eng.yaml")
+    step = max(1, len(MATRIX) // args.points)
+    points = MATRIX[::step][: args.points]
+    find_vmcg(aircraft, GroundConditions(mass=54e3, cg=0.25), keep_histories=True)  # compile / load the cache
+    for keep in (False, True):
+        measure(aircraft, points, keep)
+    return 0
+
+
+def measure(aircraft, points, keep_histories: bool) -> None:
+    """Compute and log every point, print the per-point times."""
+    compute = log = 0.0
+    runs = samples = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp)
+        for i, (mass, cg, t_pd, altitude) in enumerate(points):
+            conditions = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, altitude=altitude)
+            record = {"point_id": f"p{i:04d}", "kind": "vmcg", "label": f"{mass / 1e3:g} t {cg:.0%} {t_pd:g} s",
+                      "conditions": {"weight_kg": mass, "cg_mac_percent": 100 * cg, "t_pd_s": t_pd,
+                                     "altitude_m": altitude}}
+            start = time.perf_counter()
+            result = find_vmcg(aircraft, conditions, keep_histories=keep_histories)
+            middle = time.perf_counter()
+            rerunlog.log_points(out / "rerun" / f"part-{record['point_id']}.rrd", "bench", [(record, result)],
+                                aircraft=aircraft)
+            compute += middle - start
+            log += time.perf_counter() - middle
+            histories = [r.history for r in result.runs if r.history is not None]
+            if not histories and result.governing is not None:
+                histories = [result.governing.history]
+            runs += len(histories)
+            samples += sum(len(h.t) for h in histories)
+        start = time.perf_counter()
+        merged = rerunlog.merge_parts(out, "bench")
+        merge = time.perf_counter() - start
+        size = merged.stat().st_size
+    n = len(points)
+    print(f"keep_histories={keep_histories}: {n} points, {runs / n:.1f} runs logged per point, {samples} samples; "
+          f"merge {merge:.2f} s, {size / 1e6:.1f} MB")
+    log_ms, compute_ms = 1e3 * (log + merge) / n, 1e3 * compute / n
+    print(f"log_ms={log_ms:.2f} compute_ms={compute_ms:.2f} ratio={log_ms / compute_ms:.3f}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
