@@ -558,7 +558,9 @@ def _format_value(value) -> str:
 
 def _vmca_group(record: dict) -> tuple[str, str]:
     """(entity path, description) of the sweep a V_MCA point belongs to: its conditions but weight."""
-    conditions = {k: v for k, v in sorted(record.get("conditions", {}).items()) if k != "weight_kg"}
+    # the weight is the sweep's axis; the temperature follows from altitude and ISA deviation
+    conditions = {k: v for k, v in sorted(record.get("conditions", {}).items())
+                  if k not in ("weight_kg", "temperature_K") and v is not None}
     description = ", ".join(f"{k}={_format_value(v)}" for k, v in conditions.items()) or "all"
     return f"/vmca/{rr.escape_entity_path_part(description)}", description
 
@@ -725,7 +727,7 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     def contents(*entities: str) -> list[str]:
         return [f"+ {e}" for e in entities if e in paths]
 
-    grey = [rr.SeriesLines(colors=[_GREY], widths=[1.0])]
+    grey = [rr.SeriesLines(colors=[(*_GREY, 110)], widths=[1.0])]  # translucent: the shown run shows through
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
@@ -783,10 +785,12 @@ def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | N
     tabs = [_point_tab(prefix, named[prefix], paths) for prefix in order[:MAX_POINT_TABS]]
     groups = sorted({p.rsplit("/", 1)[0] for p in paths if p.startswith("/vmca/") and p.endswith("/speeds_mps")})
     if groups:
+        everything = rrb.TimeAxis(view_range=rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(),
+                                                            end=rrb.TimeRangeBoundary.infinite()))
         tabs.append(rrb.Vertical(
-            rrb.TimeSeriesView(name="V_MCA, V_S, 1.13 V_SR [m/s CAS] over weight (timeline weight_kg)",
+            rrb.TimeSeriesView(name="V_MCA, V_S, 1.13 V_SR [m/s CAS] over weight (timeline weight_kg)", axis_x=everything,
                                contents=[f"+ {g}/speeds_mps" for g in groups]),
-            rrb.TimeSeriesView(name="rudder, aileron, sideslip [deg] over weight",
+            rrb.TimeSeriesView(name="rudder, aileron, sideslip [deg] over weight", axis_x=everything,
                                contents=[f"+ {g}/angles_deg" for g in groups]),
             rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
             row_shares=[2, 2, 1], name="V_MCA",
