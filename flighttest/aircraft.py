@@ -296,9 +296,9 @@ class Takeoff(_Model):
     """Takeoff-run settings."""
 
     rotation_speed: Speed  #: V_R, calibrated airspeed [m/s]; a run ends (liftoff) there
-    #: least nose-wheel load the pilot keeps with the elevator (HUANG 2011 eq. 23, N_nmin), as a
-    #: fraction of the load on the wheels [-]
-    nose_wheel_min_load: Fraction = 0.03
+    #: light nose-wheel load the pilot holds with the elevator (HUANG 2011 eq. 23), as a fraction
+    #: of the load on the wheels [-]
+    nose_wheel_load: Fraction = 0.03
 
 
 class Aircraft(_Model):

@@ -76,4 +76,4 @@ controls:
 
 takeoff:
   rotation_speed: "60.67 m/s"           # [calibrated] 218 km/h, in the range of the class
-  nose_wheel_min_load: 0.03          # [estimated] N_nmin of eq. 23, fraction of the load on the wheels
+  nose_wheel_load: 0.03              # [estimated] nose wheel touching the ground slightly (eq. 23)

@@ -5,8 +5,12 @@
 - :func:`balance_vmcg`: the static balance-equation V_MCG and beta_k (the paper's Table 1).
 """
 
-from .balance import balance_vmcg
-from .search import find_vmcg
-from .simulate import simulate_engine_failure
+from .jitcache import source_keyed_cache
+
+with source_keyed_cache():  # every compiled module is imported (decorated) here
+    from . import forces, model, pilot, simulate  # noqa: F401
+    from .balance import balance_vmcg
+    from .search import find_vmcg
+    from .simulate import simulate_engine_failure
 
 __all__ = ["balance_vmcg", "find_vmcg", "simulate_engine_failure"]

@@ -96,9 +96,9 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip
 
     Once the slip angle of each wheel is known from the kinematics (eqs 15-17), every friction
     force is linear in its wheel's normal load (F_x = -mu N, F_y = c N), so the nine unknowns of
-    the printed eq. 18 reduce to three normal loads. The elevator (pilot, eq. 23) stays neutral
-    while the nose wheel carries at least its minimum load, and pushes (within its limit) to keep
-    that minimum when the nose would get lighter.
+    the printed eq. 18 reduce to three normal loads. The elevator (pilot, eq. 23) holds the nose
+    wheel lightly loaded, at a set fraction of the load on the wheels: the pitch balance gives the
+    elevator for that load, clipped to its limit, and then the nose load itself.
 
     Parameters
     ----------
@@ -130,12 +130,8 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip
         return 0.0, 0.0, 0.0, c_L, c_R, c_n, 0.0
     # Pitch balance, eq. 14 M row with F_x = -mu N:  M_app - x_m N_m + x_n N_n - h mu N_total = 0,
     # N_m = N_total - N_n  =>  N_n (x_m + x_n) = (x_m + h mu) N_total - M_app.
-    N_n = ((xm + h * mu) * N_total - M_applied_0) / (xm + xn)
-    delta_e = 0.0
-    N_n_min = p[P.NNFRAC] * N_total
-    if N_n < N_n_min:
-        delta_e = elevator_for_nose_load(N_n_min, N_total, M_applied_0, M_de, p)
-        N_n = ((xm + h * mu) * N_total - (M_applied_0 + M_de * delta_e)) / (xm + xn)
+    delta_e = elevator_for_nose_load(p[P.NNLOAD] * N_total, N_total, M_applied_0, M_de, p)
+    N_n = ((xm + h * mu) * N_total - (M_applied_0 + M_de * delta_e)) / (xm + xn)
     N_n = min(max(N_n, 0.0), N_total)
     N_m = N_total - N_n
     # Roll balance, eq. 14 L row: L_app + y_m (N_L - N_R) - h (c_L N_L + c_R N_R + c_n N_n) = 0,

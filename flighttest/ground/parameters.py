@@ -62,7 +62,7 @@ class P(IntEnum):
     DRMAX = 34  # rudder limit [rad]
     DAMAX = 35  # aileron limit [rad]
     DEMAX = 36  # elevator limit [rad]
-    NNFRAC = 37  # least nose-wheel load the pilot keeps, fraction of the load on the wheels [-]
+    NNLOAD = 37  # nose-wheel load the pilot holds, fraction of the load on the wheels [-]
     NOSE_FIXED = 38  # 1: nose wheel fixed along the body axis, 0: castoring
     WX = 39  # wind velocity (direction the air moves), along the runway [m/s]
     WY = 40  # wind velocity, right of the runway [m/s]
@@ -150,7 +150,7 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     p[P.CDWM] = prop.windmill_coefficient(g.wing_area)
     p[P.TR], p[P.TA] = ctl.rudder_time_constant, ctl.aileron_time_constant
     p[P.DRMAX], p[P.DAMAX], p[P.DEMAX] = ctl.rudder_limit, ctl.aileron_limit, ctl.elevator_limit
-    p[P.NNFRAC] = aircraft.takeoff.nose_wheel_min_load
+    p[P.NNLOAD] = aircraft.takeoff.nose_wheel_load
     nose = conditions.nose_wheel or gear.nose_wheel
     p[P.NOSE_FIXED] = 1.0 if nose == "fixed" else 0.0
     # Wind blowing from `wind_from` (0 = headwind): the air moves toward -(cos, sin) of it.

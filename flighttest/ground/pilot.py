@@ -7,10 +7,10 @@
 - Aileron (eq. 22): zero until t_pd, then the deflection that keeps the wings level, i.e. that
   cancels the aerodynamic and thrust rolling moment, within its limit. The model has no roll
   degree of freedom; the wheels carry what the aileron does not.
-- Elevator (eq. 23): the pilot keeps the nose wheel on the ground: neutral (delta_e1) while the
-  nose wheel carries at least a set fraction of the load on the wheels, pushed (delta_e2) just
-  enough to hold that minimum when it would get lighter, within its limit. Pitch is not a degree
-  of freedom, so the elevator lag is not modelled.
+- Elevator (eq. 23): the pilot keeps the nose wheel "touching the ground slightly": the
+  deflection that holds the nose-wheel load at a light set fraction of the load on the wheels,
+  within the elevator's limit (delta_e1 / delta_e2 of eq. 23 are whatever achieves that). Pitch
+  is not a degree of freedom, so the elevator lag is not modelled.
 - Surfaces follow their commands through first-order lags, 1 / (T s + 1) (Fig. 3).
 """
 

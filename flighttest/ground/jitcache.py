@@ -1,0 +1,40 @@
+"""Where the compiled (numba) ground model is cached: a folder keyed by the model's source.
+
+numba's on-disk cache checks only the timestamp of the file that defines each function, but a
+compiled function carries copies of the compiled functions it calls from other files. Change
+``forces.py`` and the cached ``simulate._integrate`` would go on running the old forces. Keying
+the cache folder by a hash of every source file of this package makes any change compile afresh.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+from pathlib import Path
+
+import numba
+
+__all__ = ["source_keyed_cache", "cache_dir"]
+
+_PACKAGE = Path(__file__).resolve().parent
+
+
+def cache_dir() -> Path:
+    """Cache folder for the current sources: ``$XDG_CACHE_HOME/flighttest/numba-<hash>``."""
+    digest = hashlib.sha256(numba.__version__.encode())
+    for path in sorted(_PACKAGE.glob("*.py")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return root / "flighttest" / f"numba-{digest.hexdigest()[:16]}"
+
+
+@contextlib.contextmanager
+def source_keyed_cache():
+    """Decorate (import) the compiled modules inside this context to cache them in :func:`cache_dir`."""
+    previous = numba.config.CACHE_DIR
+    numba.config.CACHE_DIR = str(cache_dir())
+    try:
+        yield
+    finally:
+        numba.config.CACHE_DIR = previous
