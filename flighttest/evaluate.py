@@ -43,7 +43,7 @@ class Evaluation:
         return self.vmcg if self.vmcg is not None else self.vmca
 
 
-def evaluate_point(aircraft: Aircraft, point: TestPoint) -> Evaluation:
+def evaluate_point(aircraft: Aircraft, point: TestPoint, *, keep_histories: bool = False) -> Evaluation:
     """V_MCG (search and balance) or V_MCA of one test point.
 
     Parameters
@@ -52,6 +52,9 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint) -> Evaluation:
         The airplane, SI.
     point : TestPoint
         The point; ``point.conditions`` is a ``GroundConditions`` (vmcg) or ``AirConditions`` (vmca).
+    keep_histories : bool
+        Keep the time history of every run of a V_MCG search (for the Rerun log), not only the
+        governing run's.
 
     Returns
     -------
@@ -59,7 +62,7 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint) -> Evaluation:
         Exceptions from the physics propagate: the runner records them as ``status: error``.
     """
     if point.kind == "vmcg":
-        vmcg = find_vmcg(aircraft, point.conditions)
+        vmcg = find_vmcg(aircraft, point.conditions, keep_histories=keep_histories)
         balance = balance_vmcg(aircraft, point.conditions)
         return Evaluation("ok" if vmcg.status == "ok" else "not_demonstrable", vmcg=vmcg, balance=balance)
     result = vmca(aircraft, point.conditions)

@@ -76,6 +76,10 @@ SEARCH_STEP = "search_step"
 WEIGHT = "weight_kg"
 #: Width of the runway drawn in the 3D view [m] (display only: a 45 m runway, ICAO code letter E).
 RUNWAY_WIDTH = 45.0
+#: Sampling interval of the search's runs in ``runs/`` [s]: every run is logged at 10 Hz (and at
+#: its last sample); the shown (governing) run at every integration step. Full-rate histories of
+#: every run cost as much to log as the search costs to compute, and make a file of ~1 MB per point.
+RUN_SAMPLE_INTERVAL = 0.1
 #: Most V_MCG points that get a tab of their own in the default blueprint; the rest are in the
 #: recording and reachable from the viewer's entity tree.
 MAX_POINT_TABS = 24
@@ -306,20 +310,31 @@ def _log_shown(batch: _Batch, prefix: str, h: TimeHistory) -> None:
         batch.scalars(f"{prefix}/{signal.name}", signal.values(h), names=names, colors=colors, widths=[2.5] * k)
 
 
+def search_samples(h: TimeHistory) -> np.ndarray:
+    """Indices of the samples of a search run logged in ``runs/``: every :data:`RUN_SAMPLE_INTERVAL`
+    seconds from the cut, and the last (where the run ended)."""
+    n = len(h.t)
+    if n < 3:
+        return np.arange(n)
+    stride = max(1, int(round(RUN_SAMPLE_INTERVAL / (h.t[1] - h.t[0]))))
+    return np.unique(np.append(np.arange(0, n, stride), n - 1))
+
+
 def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]], grid: np.ndarray,
               shown_step: int | None, shown_as: str) -> None:
     """Every signal of every run of the search in one entity per signal, a series per run.
 
     Series ``j`` (``j x k .. j x k + k - 1`` for a k-component signal) is the j-th run with a
-    history, in search order, on the union ``grid`` of the runs' times [s]; NaN where that run
-    has no sample. The series names carry the search step and V_ef. The series of the shown run
+    history, in search order, at its :func:`search_samples`, on the union ``grid`` of those
+    times [s]; NaN where that run has no sample. The series names carry the search step and V_ef. The series of the shown run
     (search step ``shown_step``) start hidden: it is drawn in color from ``<shown_as>/``, which
     they would cover.
     """
-    positions = [np.searchsorted(grid, run.history.t) for _, run in runs]
+    samples = [search_samples(run.history) for _, run in runs]
+    positions = [np.searchsorted(grid, run.history.t[i]) for (_, run), i in zip(runs, samples)]
     labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
     for signal in SIGNALS:
-        blocks = [signal.values(run.history) for _, run in runs]
+        blocks = [signal.values(run.history)[i] for (_, run), i in zip(runs, samples)]
         k = 1 if blocks[0].ndim == 1 else blocks[0].shape[1]
         matrix = np.full((len(grid), k * len(runs)), np.nan)
         for j, (pos, block) in enumerate(zip(positions, blocks)):
@@ -519,7 +534,7 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
         shown_step, shown_as = governing_index, "governing"
     else:
         shown_step, shown_as = next((k for k, run in runs if run is shown), None), "closest"
-    times = [run.history.t for _, run in runs] + ([governing.history.t] if governing else [])
+    times = [run.history.t[search_samples(run.history)] for _, run in runs]
     if times:
         grid = np.unique(np.concatenate(times))
         batch = _Batch(SIM_TIME, duration=grid)

@@ -20,6 +20,7 @@ flighttest version) matches and whose status is not ``error``.
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import importlib.metadata
 import math
 import multiprocessing
@@ -448,6 +449,8 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
         manifest["runs"].append(entry)
         run.write_manifest(manifest)
 
+        if rerun and evaluate is evaluate_point:  # the Rerun log shows every run of each search
+            evaluate = functools.partial(evaluate_point, keep_histories=True)
         tasks = [(campaign.aircraft, batch, evaluate, str(run.path), run_id if rerun else None) for batch in batches]
         with make_progress(len(todo), progress_stream) as progress:
             for i, done, exc in executor.map_unordered(run_batch, tasks) if tasks else ():

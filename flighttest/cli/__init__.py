@@ -21,6 +21,8 @@ __all__ = ["main", "CommandError", "SUBCOMMANDS"]
 
 #: Subcommand modules (``flighttest.cli.<name>``), in the order of ``--help``.
 SUBCOMMANDS = ("run", "check", "report", "view")
+
+
 class CommandError(Exception):
     """A failure the user can act on, with the exit status to return (2: input or usage)."""
 

@@ -16,7 +16,7 @@ import pytest
 from rerun.chunk import RrdReader
 
 from flighttest import rerunlog
-from flighttest.rerunlog import SIGNALS, point_path
+from flighttest.rerunlog import SIGNALS, point_path, search_samples
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import rerun_fixtures as fx  # noqa: E402
@@ -124,10 +124,12 @@ def test_every_run_of_every_search_has_every_signal(campaign, recording):
             assert matrix.shape == (len(t), k * len(result.runs)), signal.name
             for j, run in enumerate(result.runs):
                 h = run.history
-                rows = np.searchsorted(np.round(t * 1e9), np.round(h.t * 1e9))  # sim_time is stored in ns
-                np.testing.assert_allclose(t[rows], h.t, atol=1e-9)
+                i = search_samples(h)
+                assert i[-1] == len(h.t) - 1, "the end of every run is logged"
+                rows = np.searchsorted(np.round(t * 1e9), np.round(h.t[i] * 1e9))  # sim_time is stored in ns
+                np.testing.assert_allclose(t[rows], h.t[i], atol=1e-9)
                 logged = matrix[rows, j * k:(j + 1) * k]
-                np.testing.assert_array_equal(logged, signal.values(h).reshape(len(h.t), k), err_msg=signal.name)
+                np.testing.assert_array_equal(logged, signal.values(h).reshape(len(h.t), k)[i], err_msg=signal.name)
                 after = np.setdiff1d(np.arange(len(t)), rows)
                 assert np.all(np.isnan(matrix[after, j * k:(j + 1) * k])), "NaN where a run has no sample"
 
