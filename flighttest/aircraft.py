@@ -353,6 +353,11 @@ class Aircraft(_Model):
                 return i
         raise KeyError(f"no engine {name!r}; the aircraft has {[e.name for e in self.engines]}")
 
+    def engines_mirror_symmetric(self) -> bool:
+        """Whether every engine has a mirror image (same station and height, opposite lateral)."""
+        spots = {(e.station, e.lateral, e.height) for e in self.engines}
+        return all((e.station, -e.lateral, e.height) in spots for e in self.engines)
+
     def outboard_engines(self) -> list[int]:
         """Indices of the outermost engine on each side (left first).
 

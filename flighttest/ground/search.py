@@ -35,11 +35,17 @@ def resolve_failed_engines(aircraft: Aircraft, conditions: GroundConditions) -> 
     """Engines to try: the named one, or for ``critical`` the outermost engine on each side.
 
     With identical engines the outermost engine of a side gives the largest thrust moment, so the
-    critical engine is one of the two (crosswind or asymmetry decides which).
+    critical engine is one of the two (crosswind or asymmetry decides which). With mirror-symmetric
+    engines and no crosswind component the two failures are mirror images with the same V_MCG
+    (tests/unit/test_ground_invariants.py), so only the right one is searched, as in HUANG 2011.
     """
-    if conditions.failed_engine == "critical":
-        return [(aircraft.engines[i].name, i) for i in aircraft.outboard_engines()]
-    return [(conditions.failed_engine, aircraft.engine(conditions.failed_engine))]
+    if conditions.failed_engine != "critical":
+        return [(conditions.failed_engine, aircraft.engine(conditions.failed_engine))]
+    outboard = [(aircraft.engines[i].name, i) for i in aircraft.outboard_engines()]
+    crosswind = conditions.wind_speed * math.sin(conditions.wind_from)
+    if len(outboard) == 2 and abs(crosswind) < 1e-9 and aircraft.engines_mirror_symmetric():
+        return outboard[1:]
+    return outboard
 
 
 def find_vmcg(

@@ -122,3 +122,13 @@ def test_parallel_event_is_where_the_deviation_peaks(aircraft, cond):
     assert abs(h.chi[-1]) < 1e-12
     assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-12)
     assert run.summary.d_max == pytest.approx(h.y[-1], abs=1e-12)
+
+
+def test_critical_on_a_symmetric_airplane_without_crosswind_is_either_outboard(aircraft, cond):
+    calm = replace(cond, failed_engine="critical")
+    critical = find_vmcg(aircraft, calm)
+    left = find_vmcg(aircraft, replace(cond, failed_engine="left_outboard"))
+    right = find_vmcg(aircraft, replace(cond, failed_engine="right_outboard"))
+    assert abs(left.V_mcg - right.V_mcg) < 1e-9
+    assert critical.failed_engine == "right_outboard" and critical.V_mcg == right.V_mcg
+    assert aircraft.engines_mirror_symmetric()
