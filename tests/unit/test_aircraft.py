@@ -76,3 +76,23 @@ def test_yaml_tags_never_construct_objects(tmp_path):
     bad.write_text("format: !!python/object/apply:os.system ['echo pwned']\n", encoding="utf-8")
     with pytest.raises(InputError, match="tags are not allowed"):
         load_aircraft(bad)
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ('reference_mass: "54 t"', 'reference_mass: "-54 t"', "mass.reference_mass"),
+    ('"2 deg", "3 deg"', '"3 deg", "2 deg"', "gear.tire"),
+    ('static_thrust: "50 kN"', 'static_thrust: "50 m"', "propulsion.static_thrust"),
+])
+def test_bad_aircraft_through_the_cli_exits_2_naming_the_aircraft_file(tmp_path, text, capsys, old, new, field):
+    from flighttest.cli import main
+
+    (tmp_path / "bad-aircraft.yaml").write_text(text.replace(old, new, 1), encoding="utf-8")
+    campaign = tmp_path / "campaign.yaml"
+    campaign.write_text("format: flighttest-campaign/1\ntitle: t\naircraft: bad-aircraft.yaml\n"
+                        "points:\n  - {kind: vmcg, weight: 54 t, t_pd: 1.5 s}\n", encoding="utf-8")
+    for command in ("check", "run"):
+        argv = [command, str(campaign)] + (["-o", str(tmp_path / "out")] if command == "run" else [])
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert "bad-aircraft.yaml:" in err and field in err and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
