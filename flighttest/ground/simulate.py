@@ -57,6 +57,15 @@ def _gear_y(s, side, p):
 
 
 @njit(cache=True)
+def _record(hist_t, hist_s, hist_aux, n, t, s, aux):
+    """Store time, state and outputs as row ``n`` of the history; return the next row."""
+    hist_t[n] = t
+    hist_s[n, :] = s
+    hist_aux[n, :] = aux
+    return n + 1
+
+
+@njit(cache=True)
 def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, record, hist_t, hist_s, hist_aux):
     """Integrate one run. Returns (ended_by, d_max, t_dmax, x_dmax, d_gear, t_end, Va_end, n_rec)."""
     n_aux = A.THRUST + ey.shape[0]
@@ -86,12 +95,7 @@ def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, r
             break
         _rk4_step(t, step, s, reacted, p, ey, elt, ts, tk, rq, rl, k1, k2, k3, k4, tmp, aux1, aux, new)
         if record:
-            hist_t[n_rec] = t
-            for j in range(N_STATE):
-                hist_s[n_rec, j] = s[j]
-            for j in range(n_aux):
-                hist_aux[n_rec, j] = aux1[j]
-            n_rec += 1
+            n_rec = _record(hist_t, hist_s, hist_aux, n_rec, t, s, aux1)
         t_new = t + step
         # Event 1: path parallel to the centerline again (side * chi from > 0 to <= 0).
         if side != 0.0 and side * s[S.CHI] > 0.0 and side * new[S.CHI] <= 0.0:
@@ -137,12 +141,7 @@ def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, r
             break
     derivatives(t, s, k >= n1, p, ey, elt, ts, tk, rq, rl, k1, aux)
     if record:
-        hist_t[n_rec] = t
-        for j in range(N_STATE):
-            hist_s[n_rec, j] = s[j]
-        for j in range(n_aux):
-            hist_aux[n_rec, j] = aux[j]
-        n_rec += 1
+        n_rec = _record(hist_t, hist_s, hist_aux, n_rec, t, s, aux)
     return ended, d_max, t_dmax, x_dmax, d_gear, t, aux[A.VA], n_rec
 
 
