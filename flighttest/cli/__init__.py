@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 
 from .. import __version__
@@ -21,6 +22,12 @@ __all__ = ["main", "CommandError", "SUBCOMMANDS"]
 
 #: Subcommand modules (``flighttest.cli.<name>``), in the order of ``--help``.
 SUBCOMMANDS = ("run", "check", "report", "view")
+
+
+def help_text(docstring: str) -> str:
+    """A module docstring as terminal help: without the reST markup (``code``, :func:`name`)."""
+    text = re.sub(r":\w+:`~?([^`]+)`", r"\1", docstring)
+    return text.replace("``", "")
 
 
 class CommandError(Exception):

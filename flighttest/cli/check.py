@@ -13,6 +13,7 @@ import sys
 
 from ..campaign import Campaign, load_campaign
 from ..units import from_si
+from . import help_text
 
 __all__ = ["add_parser", "run", "matrix_rows"]
 
@@ -20,7 +21,7 @@ __all__ = ["add_parser", "run", "matrix_rows"]
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "check", help="validate a campaign and print its test matrix without running it",
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=help_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("campaign", metavar="CAMPAIGN", help="campaign file (YAML, format flighttest-campaign/1)")
     parser.set_defaults(handler=run)

@@ -10,13 +10,14 @@ Exit status: 0 the report was written, 2 OUT is missing or not a readable run di
 from __future__ import annotations
 
 import argparse
+from . import help_text
 
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("report", help="render report.html and report.pdf of a run directory",
-                                   description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                                   description=help_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("output", metavar="OUT", help="run directory written by `flighttest run`")
     parser.add_argument("--no-pdf", action="store_true", help="write report.html only")
     parser.set_defaults(handler=run)

@@ -20,7 +20,7 @@ import sys
 from ..campaign import load_campaign
 from ..report import render_report
 from ..runner import DaskExecutor, LocalExecutor, run_campaign
-from . import CommandError
+from . import CommandError, help_text
 
 __all__ = ["add_parser", "run"]
 
@@ -36,7 +36,7 @@ def _positive_int(text: str) -> int:
 
 
 def add_parser(subparsers) -> None:
-    parser = subparsers.add_parser("run", help="run a campaign into a run directory", description=__doc__,
+    parser = subparsers.add_parser("run", help="run a campaign into a run directory", description=help_text(__doc__),
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("campaign", metavar="CAMPAIGN", help="campaign file (YAML, format flighttest-campaign/1)")
     parser.add_argument("-o", "--output", metavar="OUT", required=True, help="run directory to write")

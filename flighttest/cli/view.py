@@ -22,7 +22,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import CommandError
+from . import CommandError, help_text
 
 __all__ = ["add_parser", "run", "rerun_binary", "viewer_command", "has_display"]
 
@@ -33,7 +33,7 @@ BIND = "127.0.0.1"
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "view", help="open the Rerun viewer on a run's time histories",
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=help_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("out", metavar="OUT", help="run directory (written by flighttest run)")
     parser.add_argument("--web", action="store_true", help="serve the web viewer on 127.0.0.1 instead of a window")
