@@ -1,7 +1,6 @@
 # HUANG, WANG and JIA (2011), Table 1: V_MCG of the example four-engine turboprop for four pilot
 # delays, right outboard engine failed, sea level ISA, nose wheel fixed along the body axis.
-# The paper gives 34.0 / 39.8 / 50.1 m/s at t_pd = 1 / 1.5 / 2 s, no V_MCG at 2.5 s, and the
-# balance method 42.2 m/s with beta_k 4.3 deg.
+# Each point carries the paper's numbers as its reference; the report shows them beside ours.
 #   flighttest check campaigns/huang2011-table1.yaml
 #   flighttest run campaigns/huang2011-table1.yaml -o runs/huang2011-table1
 format: flighttest-campaign/1
@@ -18,7 +17,20 @@ defaults:
   failed_engine: right_outboard
   nose_wheel: fixed             # HUANG 2011, step 2: delta_n = 0
   deviation_limit: 9 m          # the paper's and CS 25.149(e)'s limit
-matrices:
+points:
   - kind: vmcg
-    label: table1
-    t_pd: [1 s, 1.5 s, 2 s, 2.5 s]
+    label: table1 t_pd 1 s
+    t_pd: 1 s
+    reference: {source: "HUANG 2011, Table 1", vmcg: 34.0 m/s, vmcg_balance: 42.2 m/s, beta_k_balance: 4.3 deg}
+  - kind: vmcg
+    label: table1 t_pd 1.5 s
+    t_pd: 1.5 s
+    reference: {source: "HUANG 2011, Table 1", vmcg: 39.8 m/s, vmcg_balance: 42.2 m/s, beta_k_balance: 4.3 deg}
+  - kind: vmcg
+    label: table1 t_pd 2 s
+    t_pd: 2 s
+    reference: {source: "HUANG 2011, Table 1", vmcg: 50.1 m/s, vmcg_balance: 42.2 m/s, beta_k_balance: 4.3 deg}
+  - kind: vmcg
+    label: table1 t_pd 2.5 s
+    t_pd: 2.5 s
+    reference: {source: "HUANG 2011, section 7", vmcg: not_demonstrable, vmcg_balance: 42.2 m/s, beta_k_balance: 4.3 deg}

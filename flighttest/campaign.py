@@ -267,11 +267,40 @@ _Conditions = create_model(
 _Kind = Literal["vmcg", "vmca"]
 
 
+_SPEED_BOUNDS = _Bounds(0.0, None, True, "a positive speed such as '34.0 m/s', or not_demonstrable")
+_Speed = _quantity("speed", _SPEED_BOUNDS)
+#: A published V_MCG: a speed, or the word ``not_demonstrable``.
+_SpeedOrNone = Annotated[float | str, BeforeValidator(
+    lambda v: v if v == "not_demonstrable" else _parse(v, "speed", _SPEED_BOUNDS, True))]
+_Sideslip = _quantity("angle", _Bounds(0.0, math.pi / 2, False, "a sideslip magnitude such as '4.3 deg'"))
+
+
+class Reference(_Model):
+    """Published values of a V_MCG point, shown beside the results in the report (the physics
+    never sees them; they are not part of the point's id or input hash)."""
+
+    source: Annotated[str, Field(min_length=1)]  #: citation, e.g. "HUANG 2011, Table 1"
+    vmcg: _SpeedOrNone | None = None  #: dynamic V_MCG, CAS [m/s], or ``not_demonstrable``
+    vmcg_balance: _Speed | None = None  #: balance-method V_MCG, CAS [m/s]
+    beta_k_balance: _Sideslip | None = None  #: |beta_k| at the balance [rad]
+
+    def record(self) -> dict[str, Any]:
+        """Plain data with the unit in each name (speeds m/s, angle deg)."""
+        return {
+            "source": self.source,
+            "vmcg_mps": self.vmcg if isinstance(self.vmcg, float) else None,
+            "vmcg_not_demonstrable": self.vmcg == "not_demonstrable",
+            "vmcg_balance_mps": self.vmcg_balance,
+            "beta_k_balance_deg": math.degrees(self.beta_k_balance) if self.beta_k_balance is not None else None,
+        }
+
+
 class PointSpec(_Conditions):
     """One explicit test point as written in the file (SI floats after validation)."""
 
     kind: _Kind
     label: str | None = None
+    reference: Reference | None = None  #: published values to compare with (vmcg points)
 
 
 _MatrixAxes = create_model(
@@ -313,6 +342,7 @@ class TestPoint:
     conditions: GroundConditions | AirConditions  #: what the physics receives
     input_hash: str  #: sha256 of the conditions, the aircraft data and the flighttest version
     source: str  #: where in the file the point comes from, e.g. ``matrices.0`` or ``points.3``
+    reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
 
     def conditions_record(self) -> dict[str, Any]:
         """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""
@@ -473,12 +503,18 @@ def _expand(spec: CampaignFile, data: dict, root, file: str, aircraft: Aircraft,
     defaults = {k: v for k, v in spec.defaults.model_dump().items() if v is not None}
     default_origin = {k: ("defaults", k) for k in defaults}
     rows: list[tuple[str, str, dict, dict, tuple]] = []  # kind, label, values, origins, source loc
+    references: dict[tuple, dict] = {}  # source loc -> Reference.record()
 
     for i, point in enumerate(spec.points):
-        given = {k: v for k, v in point.model_dump(exclude={"kind", "label"}).items() if v is not None}
+        given = {k: v for k, v in point.model_dump(exclude={"kind", "label", "reference"}).items() if v is not None}
         raw = data["points"][i]
         label = point.label or _auto_label(point.kind, [(k, raw[k]) for k in given])
         rows.append((point.kind, label, given, {k: ("points", i, k) for k in given}, ("points", i)))
+        if point.reference is not None:
+            if point.kind != "vmcg":
+                problems.append(Problem(file, line_of(root, ("points", i, "reference")), f"points.{i}.reference",
+                                        "published reference values apply to vmcg points only"))
+            references[("points", i)] = point.reference.record()
 
     for j, matrix in enumerate(spec.matrices):
         axes = {k: v for k, v in matrix.model_dump(exclude={"kind", "label"}).items() if v is not None}
@@ -527,7 +563,7 @@ def _expand(spec: CampaignFile, data: dict, root, file: str, aircraft: Aircraft,
         seen[point_id] = source
         input_hash = _digest({"point_id": point_id, "conditions": {k: _canonical(v) for k, v in record.items()},
                               "aircraft": aircraft_digest, "flighttest": __version__})
-        points.append(TestPoint(point_id, label, kind, point, input_hash, source))
+        points.append(TestPoint(point_id, label, kind, point, input_hash, source, references.get(loc)))
     return points, _unique(problems)
 
 

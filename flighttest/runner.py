@@ -209,6 +209,7 @@ def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: 
         "vmcg": evaluation.vmcg.to_dict() if evaluation and evaluation.vmcg else None,
         "balance": evaluation.balance.to_dict() if evaluation and evaluation.balance else None,
         "vmca": evaluation.vmca.to_dict() if evaluation and evaluation.vmca else None,
+        "reference": point.reference,
         "error": error,
     }
 

@@ -257,6 +257,26 @@ def _table1_row(record: dict, columns: list[dict]) -> dict:
         "beta_k_deg": _deg(balance.get("beta_k")) if V_bal is not None else None,
         "diff_mps": _diff(V_dyn, V_bal),
         "diff_kt": _diff(_kt(V_dyn), _kt(V_bal)),
+        "reference": _reference_row(record.get("reference"), record["status"], V_dyn, V_bal, balance.get("beta_k")),
+    }
+
+
+def _reference_row(ref: dict | None, status: str, V_dyn: float | None, V_bal: float | None,
+                   beta_k: float | None) -> dict | None:
+    """The point's published values beside ours, with the differences (ours - published)."""
+    if not ref:
+        return None
+    beta_deg = abs(_deg(beta_k)) if beta_k is not None and V_bal is not None else None
+    return {
+        "source": ref["source"],
+        "dynamic_mps": ref.get("vmcg_mps"),
+        "not_demonstrable": ref.get("vmcg_not_demonstrable", False),
+        "dynamic_diff_mps": _diff(V_dyn, ref.get("vmcg_mps")),
+        "status_agrees": (status == "not_demonstrable") == ref.get("vmcg_not_demonstrable", False),
+        "balance_mps": ref.get("vmcg_balance_mps"),
+        "balance_diff_mps": _diff(V_bal, ref.get("vmcg_balance_mps")),
+        "beta_k_deg": ref.get("beta_k_balance_deg"),
+        "beta_k_diff_deg": _diff(beta_deg, ref.get("beta_k_balance_deg")),
     }
 
 

@@ -36,7 +36,8 @@ def test_pdf_report_carries_the_comparison(run):
     reader = PdfReader(run / "report.pdf")
     text = "\n".join(page.extract_text() for page in reader.pages)
     assert len(reader.pages) >= 5
-    for value in ("34.0", "39.9", "50.1", "42.2", "4.3", "not demonstrable", "25.149"):
+    for value in ("34.0", "39.9", "50.1", "42.2", "4.3", "not demonstrable", "25.149", "Against the published values", "section 7",
+                  "HUANG 2011,"):
         assert value in text, value
     assert re.search(r"page 1 of \d+", text)
 

@@ -161,3 +161,44 @@ def test_problems_in_the_aircraft_file_are_listed_with_the_campaign_line(tmp_pat
     found = problems(path)
     assert found[0].startswith(f"{path}:3: aircraft: the aircraft file")
     assert any(p.startswith(f"{broken}:") and "takeoff.rotation_speed" in p for p in found[1:])
+
+
+def test_published_references_are_carried_but_do_not_change_the_point(tmp_path):
+    plain = write(tmp_path, """
+        points:
+          - {kind: vmcg, weight: 54 t, t_pd: 1 s}
+    """, name="plain.yaml")
+    referenced = write(tmp_path, """
+        points:
+          - kind: vmcg
+            weight: 54 t
+            t_pd: 1 s
+            reference: {source: "HUANG 2011, Table 1", vmcg: 34.0 m/s, vmcg_balance: 82 kt, beta_k_balance: 4.3 deg}
+          - kind: vmcg
+            weight: 54 t
+            t_pd: 2.5 s
+            reference: {source: "HUANG 2011, section 7", vmcg: not_demonstrable}
+    """, name="ref.yaml")
+    (a,), (b, c) = load_campaign(plain).points, load_campaign(referenced).points
+    assert a.point_id == b.point_id and a.input_hash == b.input_hash and a.reference is None
+    assert b.reference == {"source": "HUANG 2011, Table 1", "vmcg_mps": 34.0, "vmcg_not_demonstrable": False,
+                           "vmcg_balance_mps": pytest.approx(82 * 1852 / 3600), "beta_k_balance_deg": pytest.approx(4.3)}
+    assert c.reference["vmcg_not_demonstrable"] and c.reference["vmcg_mps"] is None
+
+
+def test_bad_references_are_reported(tmp_path):
+    path = write(tmp_path, """
+        points:
+          - {kind: vmcg, weight: 54 t, reference: {source: paper, vmcg: 34}}
+          - {kind: vmcg, weight: 50 t, reference: {vmcg: 34 m/s}}
+    """)
+    found = problems(path)
+    assert any(":6: points.0.reference.vmcg: expected a positive speed such as '34.0 m/s', or not_demonstrable"
+               in p for p in found), found
+    assert any(":7: points.1.reference.source: required field is missing" in p for p in found), found
+    vmca = write(tmp_path, """
+        points:
+          - {kind: vmca, weight: 54 t, reference: {source: paper, vmcg: 34 m/s}}
+    """, name="vmca.yaml")
+    assert any("points.0.reference: published reference values apply to vmcg points only" in p
+               for p in problems(vmca))
