@@ -14,21 +14,25 @@ to 1 kg).
 ``/points/<point_id>/summary``
     Markdown summary of the point (static).
 ``/points/<point_id>/governing/<signal>``
-    The run that sets V_MCG, every signal of :data:`SIGNALS`, on its own ``sim_time`` samples.
-    When control was not demonstrable, ``closest/<signal>`` holds the closest attempt instead.
+    The run that sets V_MCG, every signal group of :data:`SIGNALS` (one entity per plot panel:
+    ``deviation_m`` CG and main gear, ``distance_m``, ``speed_mps``, ``heading_deg`` heading, track
+    and path sideslip, ``yaw_rate_degps``, ``controls_deg`` rudder and aileron, ``thrust_kN``,
+    ``gear_forces_kN`` wheel loads and tire side forces), on its own ``sim_time`` samples (full
+    rate). When control was not demonstrable, ``closest/<signal>`` holds the closest attempt instead.
 ``/points/<point_id>/runs/<signal>``
-    Every run of the search that kept its history (the governing one too), a series per run in
-    search order, named ``#<step> V_ef ...``; on the union of the runs' samples, NaN where a run
-    has none (after its end).
-``/points/<point_id>/limits/deviation_m``
-    The +- deviation limit as two lines over the runs' time span.
-``/points/<point_id>/search/{log,V_ef_mps,d_max_m}``
-    The search log (text), the speeds tried and d_max with the limit, on ``search_step``.
-``/points/<point_id>/world/...``
-    3D view in runway axes (x along the runway from the engine cut, y right, z down [m]):
-    ``runway`` (surface, edges, centerline, the +- limit lines), ``trajectories`` (CG paths of
-    the search in grey; the shown run's CG and main-gear tracks in color), ``airplane`` (pose
-    on ``sim_time``) with ``airplane/body``.
+    Every run of the search that kept its history (the governing one too), k series per run,
+    longest run first (:func:`run_series_order`), named ``#<step> V_ef ...``, at its
+    :func:`search_samples` (10 Hz, on the grid the runs share); a row holds the runs still going,
+    so an ended run simply stops (no NaN padding). ``runs/deviation_m`` starts with the +- deviation
+    limit lines. Components a panel does not show for every run (main gear, aileron) and the shown
+    run's series start hidden.
+``/points/<point_id>/search``
+    The search log (text) and, as scalars, the speeds tried, d_max and the limit, on ``search_step``.
+``/points/<point_id>/world``
+    3D view in runway axes (x along the runway from the engine cut, y right, z down [m]), static:
+    the runway surface, its edges, centerline and +- limit lines, the CG paths of the search in
+    grey (at the samples of ``runs/``) and the shown run's CG and main-gear tracks in color;
+    ``world/airplane`` (pose on ``sim_time``) with ``world/airplane/body``.
 ``/vmca/<group>/{speeds_mps,angles_deg,log}``
     V_MCA points on ``weight_kg``, one group per set of conditions other than the weight.
 
@@ -46,6 +50,7 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Callable
 
 import numpy as np
@@ -100,35 +105,47 @@ _PALETTE = (_BLUE, _ORANGE, _GREEN, _VIOLET, _TEAL, (211, 54, 130), (181, 137, 0
 
 @dataclass(frozen=True)
 class Signal:
-    """One logged time series of an engine-failure run."""
+    """One logged group of time series of an engine-failure run: the series one plot panel shows."""
 
     name: str  #: entity name, with its unit
     values: Callable[[TimeHistory], np.ndarray]  #: samples (``len(t)``, or ``len(t) x k``) in the unit
     series: Callable[[TimeHistory], list[str]]  #: name of each component
-    color: tuple[int, int, int] | None = None  #: RGB of a one-component signal (else the palette)
+    colors: tuple[tuple[int, int, int], ...] | None = None  #: RGB of each component (else the palette)
+    run_visible: tuple[bool, ...] | None = None  #: components drawn for every run in ``runs/`` (else all)
 
 
-def _one(name: str) -> Callable[[TimeHistory], list[str]]:
-    return lambda h: [name]
+def _names(*names: str) -> Callable[[TimeHistory], list[str]]:
+    return lambda h: list(names)
 
 
-#: The signals logged for every run, in the units of their names (deg, kN, m, m/s).
+def _gear_forces(h: TimeHistory) -> np.ndarray:
+    return np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * _KN
+
+
+#: The signals logged for every run, in the units of their names (deg, kN, m, m/s); one entity each.
 SIGNALS: tuple[Signal, ...] = (
-    Signal("deviation_m", lambda h: h.y, _one("CG deviation y"), _BLUE),
-    Signal("deviation_main_gear_m", lambda h: h.y_main_gear, _one("outer main gear (failed side)"), _TEAL),
-    Signal("distance_m", lambda h: h.x, _one("distance along the runway x"), _BLUE),
-    Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), lambda h: ["CAS", "ground speed V_k"]),
-    Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi]) * _DEG, lambda h: ["heading psi", "track chi"]),
-    Signal("sideslip_deg", lambda h: h.beta_k * _DEG, _one("path sideslip beta_k"), _GREEN),
-    Signal("yaw_rate_degps", lambda h: h.r * _DEG, _one("yaw rate r"), _VIOLET),
-    Signal("rudder_deg", lambda h: h.delta_r * _DEG, _one("rudder delta_r"), _BLUE),
-    Signal("aileron_deg", lambda h: h.delta_a * _DEG, _one("aileron delta_a"), _ORANGE),
+    Signal("deviation_m", lambda h: np.column_stack([h.y, h.y_main_gear]),
+           _names("CG deviation y", "outer main gear (failed side)"), (_BLUE, _TEAL), run_visible=(True, False)),
+    Signal("distance_m", lambda h: h.x, _names("distance along the runway x"), (_BLUE,)),
+    Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), _names("CAS", "ground speed V_k")),
+    Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi, h.beta_k]) * _DEG,
+           _names("heading psi", "track chi", "path sideslip beta_k"), (_BLUE, _ORANGE, _GREEN)),
+    Signal("yaw_rate_degps", lambda h: h.r * _DEG, _names("yaw rate r"), (_VIOLET,)),
+    Signal("controls_deg", lambda h: np.column_stack([h.delta_r, h.delta_a]) * _DEG,
+           _names("rudder delta_r", "aileron delta_a"), (_BLUE, _ORANGE), run_visible=(True, False)),
     Signal("thrust_kN", lambda h: h.thrust * _KN, lambda h: list(h.engine_names)),
-    Signal("wheel_load_kN", lambda h: np.column_stack([h.N_main_left, h.N_main_right, h.N_nose]) * _KN,
-           lambda h: ["main left", "main right", "nose"]),
-    Signal("tire_side_force_kN", lambda h: np.column_stack([h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * _KN,
-           lambda h: ["main left", "main right", "nose"]),
+    Signal("gear_forces_kN", _gear_forces,
+           _names("wheel load main left", "wheel load main right", "wheel load nose",
+                  "tire side force main left", "tire side force main right", "tire side force nose")),
 )
+
+#: Array fields of a TimeHistory the signals read (one sample per row).
+_HISTORY_ARRAYS = ("t", "x", "y", "y_main_gear", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a",
+                   "thrust", "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
+
+#: Translucent grey of the search's runs in the deviation plot: the shown run shows through.
+_RUN_GREY = (*_GREY, 110)
+
 
 def point_path(point_id: str) -> str:
     """Entity path of a test point, ``/points/<point_id>`` (the id escaped as one path part)."""
@@ -158,9 +175,9 @@ _TEMPLATES: dict[str, tuple[pa.DataType, dict[bytes, bytes]]] = {}
 
 
 def _rgba(colors) -> pa.Array:
-    """Opaque RGB triples (0-255) as Rerun's packed 0xRRGGBBAA colors."""
-    c = np.asarray(colors, dtype=np.uint32).reshape(-1, 3)
-    return pa.array((c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8) | 0xFF, pa.uint32())
+    """RGB triples (opaque) or RGBA quadruples (0-255) as Rerun's packed 0xRRGGBBAA colors."""
+    c = np.array([(*color, 255)[:4] for color in colors], dtype=np.uint32).reshape(-1, 4)
+    return pa.array((c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8) | c[:, 3], pa.uint32())
 
 
 def _strips(strips: Sequence[np.ndarray], type_: pa.DataType) -> pa.Array:
@@ -234,15 +251,20 @@ class _Batch:
         self._add(entity, pa.ListArray.from_arrays(self._first_row_offsets[n], values, type=type_,
                                                    mask=self._rest_null), meta)
 
-    def scalars(self, entity: str, values, *, names: Sequence[str] | None = None, colors=None,
-                widths: Sequence[float] | None = None, visible: Sequence[bool] | None = None) -> None:
-        """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``);
-        with the series' ``SeriesLines`` names, RGB colors, widths [ui points] and visibility if given."""
+    def scalars(self, entity: str, values, *, counts: np.ndarray | None = None, names: Sequence[str] | None = None,
+                colors=None, widths: Sequence[float] | None = None, visible: Sequence[bool] | None = None) -> None:
+        """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``), or, with
+        ``counts``, ``counts[r]`` values in row r taken in order from the flat ``values`` (series that
+        have ended are left out of a row: Rerun draws a row's i-th value as series i); with the
+        series' ``SeriesLines`` names, RGB colors, widths [ui points] and visibility if given."""
         values = np.asarray(values, dtype=float)
-        k = 1 if values.ndim == 1 else values.shape[1]
         type_, meta = _TEMPLATES["Scalars:scalars"]
-        offsets = pa.array(np.arange(0, self.rows * k + 1, k, dtype=np.int32))
-        self._add(entity, pa.ListArray.from_arrays(offsets, pa.array(values.ravel()), type=type_), meta)
+        if counts is None:
+            k = 1 if values.ndim == 1 else values.shape[1]
+            offsets = np.arange(0, self.rows * k + 1, k, dtype=np.int32)
+        else:
+            offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int32)
+        self._add(entity, pa.ListArray.from_arrays(pa.array(offsets), pa.array(values.ravel()), type=type_), meta)
         if names is not None:
             self._first_row(entity, "SeriesLines:names", pa.array(list(names), pa.utf8()))
         if colors is not None:
@@ -306,43 +328,83 @@ def _log_shown(batch: _Batch, prefix: str, h: TimeHistory) -> None:
     for signal in SIGNALS:
         names = signal.series(h)
         k = len(names)
-        colors = [signal.color] if k == 1 else [_PALETTE[j % len(_PALETTE)] for j in range(k)]
+        colors = signal.colors or [_PALETTE[j % len(_PALETTE)] for j in range(k)]
         batch.scalars(f"{prefix}/{signal.name}", signal.values(h), names=names, colors=colors, widths=[2.5] * k)
 
 
 def search_samples(h: TimeHistory) -> np.ndarray:
     """Indices of the samples of a search run logged in ``runs/``: every :data:`RUN_SAMPLE_INTERVAL`
-    seconds from the cut, and the last (where the run ended)."""
+    seconds from the cut, up to the run's end.
+
+    All runs of a search share one integration grid, so these are common times; the final sample
+    of a run, at its end event between two steps, is left out (it is less than one interval after
+    the last sample kept; the run's d_max is in the search log and the shown run has every step).
+    """
     n = len(h.t)
     if n < 3:
         return np.arange(n)
     stride = max(1, int(round(RUN_SAMPLE_INTERVAL / (h.t[1] - h.t[0]))))
-    return np.unique(np.append(np.arange(0, n, stride), n - 1))
+    return np.arange(0, n - 1, stride)
+
+
+def run_series_order(runs: Sequence[tuple[int, EngineFailureRun]]) -> list[int]:
+    """Order of the runs' series in ``runs/``: longest first (ties in search order).
+
+    A row then holds the values of the runs still going, a prefix of the series: ended runs are
+    left out instead of padded with NaN (``rerun rrd compare`` finds NaN unequal to NaN, and a
+    null is drawn as 0).
+    """
+    lengths = [len(search_samples(run.history)) for _, run in runs]
+    return sorted(range(len(runs)), key=lambda j: -lengths[j])
 
 
 def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]], grid: np.ndarray,
-              shown_step: int | None, shown_as: str) -> None:
-    """Every signal of every run of the search in one entity per signal, a series per run.
+              shown_step: int | None, shown_as: str, limit: float) -> None:
+    """Every signal of every run of the search in one entity per signal, k series per run.
 
-    Series ``j`` (``j x k .. j x k + k - 1`` for a k-component signal) is the j-th run with a
-    history, in search order, at its :func:`search_samples`, on the union ``grid`` of those
-    times [s]; NaN where that run has no sample. The series names carry the search step and V_ef. The series of the shown run
-    (search step ``shown_step``) start hidden: it is drawn in color from ``<shown_as>/``, which
-    they would cover.
+    The runs' series come in :func:`run_series_order` (longest first), k per run for a
+    k-component signal, at the runs' :func:`search_samples`; ``grid`` [s] holds those times of the
+    longest run, which every run shares from the cut until it ends. A row holds the runs still
+    going (a prefix of the series). The series names carry the search step and V_ef. The series of
+    the shown run (search step ``shown_step``) start hidden: it is drawn in color from
+    ``<shown_as>/``, which they would cover; so do the components a signal does not draw for every
+    run (:attr:`Signal.run_visible`). ``runs/deviation_m`` starts with the two +- ``limit`` lines
+    [m], in red; its runs are translucent grey.
     """
+    runs = [runs[j] for j in run_series_order(runs)]
     samples = [search_samples(run.history) for _, run in runs]
-    positions = [np.searchsorted(grid, run.history.t[i]) for (_, run), i in zip(runs, samples)]
+    lengths = np.array([len(i) for i in samples])
+    for (_, run), i in zip(runs, samples):
+        if not np.array_equal(run.history.t[i], grid[:len(i)]):
+            raise ValueError("the runs of a search do not share one time grid")
+    # the logged samples of every run one after the other: each signal is computed once for all
+    stacked = SimpleNamespace(engine_names=runs[0][1].history.engine_names, **{
+        name: np.concatenate([getattr(run.history, name)[i] for (_, run), i in zip(runs, samples)])
+        for name in _HISTORY_ARRAYS})
+    rows = np.concatenate([np.arange(n) for n in lengths])
+    cols = np.repeat(np.arange(len(runs)), lengths)
+    active = np.arange(len(grid))[:, None] < lengths[None, :]  # rows x runs, a prefix in each row
+    going = active.sum(axis=1)
     labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
     for signal in SIGNALS:
-        blocks = [signal.values(run.history)[i] for (_, run), i in zip(runs, samples)]
-        k = 1 if blocks[0].ndim == 1 else blocks[0].shape[1]
-        matrix = np.full((len(grid), k * len(runs)), np.nan)
-        for j, (pos, block) in enumerate(zip(positions, blocks)):
-            matrix[pos, j * k:(j + 1) * k] = block.reshape(len(pos), k)
+        values = np.asarray(signal.values(stacked), dtype=float).reshape(len(rows), -1)
+        k = values.shape[1]
+        matrix = np.zeros((len(grid), len(runs), k))
+        matrix[rows, cols] = values
+        flat, counts = matrix[active].ravel(), going * k
         series = signal.series(runs[0][1].history)
         names = labels if k == 1 else [f"{label} {n}" for label in labels for n in series]
-        visible = [step != shown_step for step, _ in runs for _ in range(k)]
-        batch.scalars(f"{prefix}/runs/{signal.name}", matrix, names=names, visible=visible)
+        shown = signal.run_visible or (True,) * k
+        visible = [step != shown_step and v for step, _ in runs for v in shown]
+        if signal.name == "deviation_m":
+            starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+            flat = np.insert(flat, np.repeat(starts, 2), np.tile([limit, -limit], len(grid)))
+            batch.scalars(f"{prefix}/runs/{signal.name}", flat, counts=counts + 2,
+                          names=[f"+{limit:g} m limit", f"-{limit:g} m limit"] + names,
+                          colors=[_RED, _RED] + [_RUN_GREY] * len(names),
+                          widths=[1.5, 1.5] + [1.0] * len(names), visible=[True, True] + visible)
+        else:
+            batch.scalars(f"{prefix}/runs/{signal.name}", flat, counts=counts, names=names, visible=visible)
 
 
 def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) -> _Batch:
@@ -358,11 +420,10 @@ def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) ->
         lines.append(text)
         levels.append(rr.TextLogLevel.INFO if s.outcome == "recovered" else rr.TextLogLevel.WARN)
     for column in rr.TextLog.columns(text=lines, level=levels):
-        batch.component(f"{prefix}/search/log", column)
-    batch.scalars(f"{prefix}/search/V_ef_mps", [r.summary.V_ef for r in result.runs],
-                  names=["engine-failure speed V_ef"], colors=[_BLUE], widths=[2.0])
-    batch.scalars(f"{prefix}/search/d_max_m", [[r.summary.d_max, result.deviation_limit] for r in result.runs],
-                  names=["d_max", "deviation limit"], colors=[_ORANGE, _RED], widths=[2.0, 1.5])
+        batch.component(f"{prefix}/search", column)
+    batch.scalars(f"{prefix}/search", [[r.summary.V_ef, r.summary.d_max, result.deviation_limit] for r in result.runs],
+                  names=["engine-failure speed V_ef [m/s]", "d_max [m]", "deviation limit [m]"],
+                  colors=[_BLUE, _ORANGE, _RED], widths=[2.0, 2.0, 1.5])
     return batch
 
 
@@ -437,27 +498,34 @@ def ground_track(h: TimeHistory, arm, z: float = 0.0) -> np.ndarray:
 
 def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFailureRun | None,
                airframe: _Airframe | None) -> None:
-    """Runway, ground tracks and airplane body (static); the pose is logged with the shown run."""
+    """Runway, ground tracks and airplane body (static); the pose is logged with the shown run.
+
+    The runway surface, its lines and every track are one entity, ``world``: a chunk per entity is
+    what logging costs most.
+    """
     world = f"{prefix}/world"
-    static.archetype(world, rr.ViewCoordinates, 1, xyz=[rr.ViewCoordinates.FRD])
     histories = [run.history for run in result.runs if run.history is not None]
     if shown is not None and shown.history is not None:
         histories.append(shown.history)
     x_end = max([float(np.max(h.x)) for h in histories], default=1000.0) + 150.0
     x_start = min([float(np.min(h.x)) for h in histories], default=0.0) - 150.0
     half, limit, z = RUNWAY_WIDTH / 2, result.deviation_limit, -0.02
-    static.archetype(f"{world}/runway", rr.Boxes3D, 1, centers=[[(x_start + x_end) / 2, 0.0, 0.05]],
+    static.archetype(world, rr.ViewCoordinates, 1, xyz=[rr.ViewCoordinates.FRD])
+    static.archetype(world, rr.Boxes3D, 1, centers=[[(x_start + x_end) / 2, 0.0, 0.05]],
                      half_sizes=[[(x_end - x_start) / 2, half, 0.05]], colors=[(70, 72, 78)],
                      mono={"fill_mode": [rr.components.FillMode.Solid]})
-    strips = [[[x_start, y, z], [x_end, y, z]] for y in (-half, half, -limit, limit)]
+    strips = [np.array([[x_start, y, z], [x_end, y, z]]) for y in (-half, half, -limit, limit)]
     colors, radii = [(240, 240, 240)] * 2 + [_RED] * 2, [0.3, 0.3, 0.2, 0.2]
-    dashes = [[[x0, 0.0, z], [x0 + 30.0, 0.0, z]] for x0 in np.arange(x_start, x_end - 30.0, 50.0)]
-    labels = ["runway edge"] * 2 + [f"-{limit:g} m limit", f"+{limit:g} m limit"] + ["centerline"] * len(dashes)
-    static.line_strips(f"{world}/runway", strips + dashes, colors + [(240, 240, 240)] * len(dashes),
-                       radii + [0.25] * len(dashes), labels)
+    labels = ["runway edge"] * 2 + [f"-{limit:g} m limit", f"+{limit:g} m limit"]
+    dashes = [np.array([[x0, 0.0, z], [x0 + 30.0, 0.0, z]]) for x0 in np.arange(x_start, x_end - 30.0, 50.0)]
+    strips, colors = strips + dashes, colors + [(240, 240, 240)] * len(dashes)
+    radii, labels = radii + [0.25] * len(dashes), labels + ["centerline"] * len(dashes)
+    # the search's CG paths at the samples of runs/ (grey); the shown run's tracks at full rate
     others = [run.history for run in result.runs if run is not shown and run.history is not None]
-    strips = [np.column_stack([h.x, h.y, np.full(len(h.t), -0.1)]) for h in others]
-    colors, radii, labels = [_GREY] * len(others), [0.1] * len(others), ["CG, other run"] * len(others)
+    for h in others:
+        i = search_samples(h)
+        strips.append(np.column_stack([h.x[i], h.y[i], np.full(len(i), -0.1)]))
+    colors, radii, labels = colors + [_GREY] * len(others), radii + [0.1] * len(others), labels + ["CG, other run"] * len(others)
     if shown is not None and shown.history is not None:
         strips.append(ground_track(shown.history, (0.0, 0.0), -0.15))
         colors, radii, labels = colors + [_BLUE], radii + [0.25], labels + ["CG"]
@@ -465,8 +533,7 @@ def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFai
             strips += [ground_track(shown.history, arm, -0.15) for arm in airframe.main_gear]
             colors, radii = colors + [_TEAL] * 2, radii + [0.2] * 2
             labels += ["left main gear", "right main gear"]
-    if strips:
-        static.line_strips(f"{world}/trajectories", strips, colors, radii, labels)
+    static.line_strips(world, strips, colors, radii, labels)
     if airframe is not None and shown is not None and shown.history is not None:
         static.archetype(f"{world}/airplane/body", rr.Boxes3D, len(airframe.labels), centers=airframe.centers,
                          half_sizes=airframe.half_sizes, colors=airframe.colors, labels=airframe.labels,
@@ -498,7 +565,7 @@ def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | No
                          f"d_max {shown.summary.d_max:.2f} m, {shown.summary.outcome} "
                          f"(ended by {shown.summary.ended_by}).")
     kept = sum(run.history is not None for run in result.runs)
-    lines += ["", f"{len(result.runs)} runs in the search (log in `search/log`), {kept} with their time history "
+    lines += ["", f"{len(result.runs)} runs in the search (log in `search`), {kept} with their time history "
               "(in `runs/`, a series per run).", "", "| condition | value |", "|---|---|"]
     lines += [f"| {key} | {value} |" for key, value in sorted(record.get("conditions", {}).items())]
     return "\n".join(lines)
@@ -536,13 +603,9 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
         shown_step, shown_as = next((k for k, run in runs if run is shown), None), "closest"
     times = [run.history.t[search_samples(run.history)] for _, run in runs]
     if times:
-        grid = np.unique(np.concatenate(times))
+        grid = max(times, key=len)  # the runs share the grid of the longest one
         batch = _Batch(SIM_TIME, duration=grid)
-        if runs:
-            _log_runs(batch, prefix, runs, grid, shown_step, shown_as)
-        limit = result.deviation_limit
-        batch.scalars(f"{prefix}/limits/deviation_m", np.tile([limit, -limit], (len(grid), 1)),
-                      names=[f"+{limit:g} m limit", f"-{limit:g} m limit"], colors=[_RED, _RED], widths=[1.5, 1.5])
+        _log_runs(batch, prefix, runs, grid, shown_step, shown_as, result.deviation_limit)
         batch.send(rec)
     if shown is not None:
         batch = _Batch(SIM_TIME, duration=shown.history.t)
@@ -665,14 +728,14 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
     return path
 
 
-def _entity_paths(path: Path, run_id: str) -> list[str]:
-    """Entity paths of the recording in one ``.rrd``, checking it belongs to run ``run_id``."""
+def _open_part(path: Path, run_id: str) -> tuple[RrdReader, list[str]]:
+    """Reader of one ``.rrd`` and the entity paths of its recording, checking it belongs to run ``run_id``."""
     reader = RrdReader(path)
     recordings = reader.recordings()
     if len(recordings) != 1 or recordings[0].application_id != APPLICATION_ID or recordings[0].recording_id != run_id:
         found = [(r.application_id, r.recording_id) for r in recordings]
         raise ValueError(f"{path}: expected one recording ({APPLICATION_ID!r}, {run_id!r}), found {found}")
-    return reader.store().schema().entity_paths()
+    return reader, reader.store().schema().entity_paths()
 
 
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
@@ -704,7 +767,8 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     """
     out_dir = Path(out_dir)
     parts = sorted((out_dir / "rerun").glob("part-*.rrd"))
-    entity_paths = sorted({p for part in parts for p in _entity_paths(part, run_id)})
+    opened = [_open_part(part, run_id) for part in parts]
+    entity_paths = sorted({p for _, paths in opened for p in paths})
     labels = {}
     for record_file in sorted((out_dir / "points").glob("*.json")):
         record = json.loads(record_file.read_text())
@@ -714,8 +778,8 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
     rec.save(tmp, default_blueprint=default_blueprint(entity_paths, labels))
     try:
-        for part in parts:
-            rec.send_chunks(RrdReader(part).stream())
+        for reader, _ in opened:
+            rec.send_chunks(reader.stream())
         if not parts:
             empty = _Batch()
             empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])
@@ -747,13 +811,12 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
-                           contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m",
-                                             f"{source}/deviation_main_gear_m", f"{prefix}/limits/deviation_m")),
+                           contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
         rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=grey,
-                           contents=contents(f"{source}/heading_deg", f"{source}/sideslip_deg")),
+                           contents=contents(f"{source}/heading_deg")),
         rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: every run)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
-                           contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/rudder_deg", f"{source}/aileron_deg")),
+                           contents=contents(f"{prefix}/runs/controls_deg", f"{source}/controls_deg")),
         rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, contents=contents(f"{source}/thrust_kN")),
     )
     left = rrb.Vertical(
@@ -764,7 +827,7 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
                           line_grid=rrb.LineGrid3D(visible=False)),
         rrb.Tabs(
             rrb.TextDocumentView(name="summary", origin=f"{prefix}/summary"),
-            rrb.TextLogView(name="search log", origin=f"{prefix}/search/log"),
+            rrb.TextLogView(name="search log", origin=f"{prefix}/search"),
             rrb.TimeSeriesView(name="search (timeline search_step)", origin=f"{prefix}/search"),
         ),
         row_shares=[3, 2],

@@ -16,7 +16,7 @@ import pytest
 from rerun.chunk import RrdReader
 
 from flighttest import rerunlog
-from flighttest.rerunlog import SIGNALS, point_path, search_samples
+from flighttest.rerunlog import SIGNALS, point_path, run_series_order, search_samples
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import rerun_fixtures as fx  # noqa: E402
@@ -62,9 +62,15 @@ class Recording:
         return np.asarray(times)[order], [values[i] for i in order]
 
     def scalars(self, entity: str, timeline: str | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """(times, rows x k values) of ``entity``'s Scalars."""
+        """(times, rows x k values) of ``entity``'s Scalars; a row with fewer values than the
+        longest (series that have ended) is padded with NaN here, for the tests only."""
         t, v = self.column(entity, "Scalars:scalars", timeline)
-        return t, np.array(v, dtype=float)
+        width = max(len(row) for row in v)
+        return t, np.array([list(row) + [np.nan] * (width - len(row)) for row in v], dtype=float)
+
+    def row_lengths(self, entity: str) -> list[int]:
+        """How many values each row of ``entity``'s Scalars holds."""
+        return [len(row) for row in self.column(entity, "Scalars:scalars")[1]]
 
     def static(self, entity: str, component: str):
         """The static value (a list of instances) of one component."""
@@ -108,8 +114,13 @@ def test_signal_units(campaign, recording):
     """Angles are logged in degrees, forces in kN, as their names say."""
     record, result = vmcg_items(campaign[1])[0]
     h, prefix = result.governing.history, point_path(record["point_id"])
-    _, rudder = recording.scalars(f"{prefix}/governing/rudder_deg")
-    np.testing.assert_allclose(rudder[:, 0], np.degrees(h.delta_r), rtol=1e-15)
+    _, controls = recording.scalars(f"{prefix}/governing/controls_deg")
+    np.testing.assert_allclose(controls, np.degrees(np.column_stack([h.delta_r, h.delta_a])), rtol=1e-15)
+    _, heading = recording.scalars(f"{prefix}/governing/heading_deg")
+    np.testing.assert_allclose(heading, np.degrees(np.column_stack([h.psi, h.chi, h.beta_k])), rtol=1e-15)
+    _, forces = recording.scalars(f"{prefix}/governing/gear_forces_kN")
+    np.testing.assert_allclose(forces * 1000, np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left,
+                                                               h.Fy_main_right, h.Fy_nose]), rtol=1e-15)
     _, thrust = recording.scalars(f"{prefix}/governing/thrust_kN")
     np.testing.assert_allclose(thrust * 1000, h.thrust, rtol=1e-15)
     assert thrust.shape == (len(h.t), 4)
@@ -118,54 +129,71 @@ def test_signal_units(campaign, recording):
 def test_every_run_of_every_search_has_every_signal(campaign, recording):
     for record, result in vmcg_items(campaign[1]):
         prefix = point_path(record["point_id"])
+        order = run_series_order(list(enumerate(result.runs)))
         for signal in SIGNALS:
-            t, matrix = recording.scalars(f"{prefix}/runs/{signal.name}")
+            entity = f"{prefix}/runs/{signal.name}"
+            t, matrix = recording.scalars(entity)
             k = signal.values(result.runs[0].history).reshape(len(result.runs[0].history.t), -1).shape[1]
-            assert matrix.shape == (len(t), k * len(result.runs)), signal.name
-            for j, run in enumerate(result.runs):
-                h = run.history
+            limits = 2 if signal.name == "deviation_m" else 0  # the +- limit lines start runs/deviation_m
+            assert matrix.shape == (len(t), k * len(result.runs) + limits), signal.name
+            going = [0] * len(t)
+            for column, j in enumerate(order):  # series in run_series_order, k per run
+                h = result.runs[j].history
                 i = search_samples(h)
-                assert i[-1] == len(h.t) - 1, "the end of every run is logged"
+                assert h.t[-1] - h.t[i[-1]] <= 0.1 + 1e-9, "logged up to its end, at 10 Hz"
                 rows = np.searchsorted(np.round(t * 1e9), np.round(h.t[i] * 1e9))  # sim_time is stored in ns
                 np.testing.assert_allclose(t[rows], h.t[i], atol=1e-9)
-                logged = matrix[rows, j * k:(j + 1) * k]
-                np.testing.assert_array_equal(logged, signal.values(h).reshape(len(h.t), k)[i], err_msg=signal.name)
-                after = np.setdiff1d(np.arange(len(t)), rows)
-                assert np.all(np.isnan(matrix[after, j * k:(j + 1) * k])), "NaN where a run has no sample"
+                np.testing.assert_array_equal(rows, np.arange(len(i)), err_msg="runs share the grid from the cut")
+                cols = slice(limits + column * k, limits + (column + 1) * k)
+                np.testing.assert_array_equal(matrix[rows, cols], signal.values(h).reshape(len(h.t), k)[i],
+                                              err_msg=signal.name)
+                for r in rows:
+                    going[r] += k
+            # a row holds the runs still going, nothing for those that have ended (no NaN)
+            assert recording.row_lengths(entity) == [limits + g for g in going]
+            assert not np.isnan(matrix[np.arange(len(t)), np.array([limits + g - 1 for g in going])]).any()
 
 
 def test_run_series_are_named_by_step_and_speed(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
-    _, names = recording.column(f"{point_path(record['point_id'])}/runs/deviation_m", "SeriesLines:names")
-    assert names[0] == [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
-                        + (" (shown: see governing/)" if r is result.governing else "")
-                        for k, r in enumerate(result.runs)]
+    prefix = point_path(record["point_id"])
+    runs = [(k, result.runs[k]) for k in run_series_order(list(enumerate(result.runs)))]
+    labels = [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
+              + (" (shown: see governing/)" if r is result.governing else "") for k, r in runs]
+    _, names = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:names")
+    assert names[0] == ["+9 m limit", "-9 m limit"] + [
+        f"{label} {n}" for label in labels for n in ("CG deviation y", "outer main gear (failed side)")]
     assert all(n is None for n in names[1:]), "the style is given once, in the first row"
-    _, visible = recording.column(f"{point_path(record['point_id'])}/runs/deviation_m", "SeriesLines:visible_series")
-    assert visible[0] == [r is not result.governing for r in result.runs], "the governing run is drawn from governing/"
+    _, names = recording.column(f"{prefix}/runs/yaw_rate_degps", "SeriesLines:names")
+    assert names[0] == labels
+    _, visible = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:visible_series")
+    assert visible[0] == [True, True] + [r is not result.governing and cg for _, r in runs for cg in (True, False)], \
+        "the governing run is drawn from governing/; the main-gear tracks of the runs start hidden"
+    _, visible = recording.column(f"{prefix}/runs/controls_deg", "SeriesLines:visible_series")
+    assert visible[0] == [r is not result.governing and rudder for _, r in runs for rudder in (True, False)]
+    _, colors = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:colors")
+    assert colors[0] == [0xDC322FFF] * 2 + [0x96969600 | 110] * 2 * len(result.runs), "red limits, translucent grey runs"
 
 
 def test_deviation_limits(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
-    t, limits = recording.scalars(f"{point_path(record['point_id'])}/limits/deviation_m")
-    np.testing.assert_array_equal(limits, np.tile([9.0, -9.0], (len(t), 1)))
-    assert t[0] == 0.0 and t[-1] == pytest.approx(max(r.history.t[-1] for r in result.runs))
+    t, matrix = recording.scalars(f"{point_path(record['point_id'])}/runs/deviation_m")
+    np.testing.assert_array_equal(matrix[:, :2], np.tile([9.0, -9.0], (len(t), 1)))
+    assert t[0] == 0.0 and max(r.history.t[-1] for r in result.runs) - t[-1] <= 0.1 + 1e-9
 
 
 def test_search_log(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
     prefix = point_path(record["point_id"])
-    steps, text = recording.column(f"{prefix}/search/log", "TextLog:text", "search_step")
+    steps, text = recording.column(f"{prefix}/search", "TextLog:text", "search_step")
     assert list(steps) == list(range(len(result.runs)))
     governing = [k for k, r in enumerate(result.runs) if r is result.governing]
     assert [k for k, line in enumerate(text) if "sets V_MCG" in line[0]] == governing
     assert "V_ef 52.50 m/s" in text[governing[0]][0] and "recovered" in text[governing[0]][0]
-    steps, levels = recording.column(f"{prefix}/search/log", "TextLog:level", "search_step")
+    steps, levels = recording.column(f"{prefix}/search", "TextLog:level", "search_step")
     assert [lv[0] for lv in levels] == ["INFO" if r.summary.outcome == "recovered" else "WARN" for r in result.runs]
-    _, speeds = recording.scalars(f"{prefix}/search/V_ef_mps", "search_step")
-    np.testing.assert_array_equal(speeds[:, 0], [r.summary.V_ef for r in result.runs])
-    _, d_max = recording.scalars(f"{prefix}/search/d_max_m", "search_step")
-    np.testing.assert_array_equal(d_max, [[r.summary.d_max, 9.0] for r in result.runs])
+    _, search = recording.scalars(f"{prefix}/search", "search_step")
+    np.testing.assert_array_equal(search, [[r.summary.V_ef, r.summary.d_max, 9.0] for r in result.runs])
 
 
 def test_pose_follows_the_governing_run(campaign, recording):
@@ -185,25 +213,31 @@ def test_main_gear_track_agrees_with_the_history(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
     h = result.governing.history
     world = f"{point_path(record['point_id'])}/world"
-    labels = recording.static(f"{world}/trajectories", "LineStrips3D:labels")
-    strips = recording.static(f"{world}/trajectories", "LineStrips3D:strips")
+    labels = recording.static(world, "LineStrips3D:labels")
+    strips = recording.static(world, "LineStrips3D:strips")
     right = np.array(strips[labels.index("right main gear")])
     np.testing.assert_allclose(right[:, 1], h.y_main_gear, atol=1e-4)
     cg = np.array(strips[labels.index("CG")])
     np.testing.assert_allclose(cg[:, :2], np.column_stack([h.x, h.y]), atol=1e-4)
     assert labels.count("CG, other run") == len(result.runs) - 1
+    others = [np.array(s) for s, label in zip(strips, labels) if label == "CG, other run"]
+    for path, run in zip(others, [r for r in result.runs if r is not result.governing]):
+        i = search_samples(run.history)  # at the samples of runs/
+        np.testing.assert_allclose(path[:, :2], np.column_stack([run.history.x[i], run.history.y[i]]), atol=1e-4)
     body = recording.static(f"{world}/airplane/body", "Boxes3D:labels")
     assert {"fuselage", "wing", "right_outboard", "nose gear"} <= set(body)
 
 
 def test_runway_is_static_with_the_limit_lines(recording):
-    labels = recording.static("/points/p001/world/runway", "LineStrips3D:labels")
-    strips = recording.static("/points/p001/world/runway", "LineStrips3D:strips")
+    labels = recording.static("/points/p001/world", "LineStrips3D:labels")
+    strips = recording.static("/points/p001/world", "LineStrips3D:strips")
     lines = {label: np.array(strip) for label, strip in zip(labels, strips)}
     assert lines["+9 m limit"][0, 1] == 9.0 and lines["-9 m limit"][0, 1] == -9.0
     assert sorted(abs(np.array(strip)[0, 1]) for label, strip in zip(labels, strips) if label == "runway edge") == [22.5, 22.5]
     assert labels.count("centerline") > 5
-    assert all(c.is_static for c in recording.chunks["/points/p001/world/runway"])
+    assert all(c.is_static for c in recording.chunks["/points/p001/world"])
+    assert len(recording.static("/points/p001/world", "Boxes3D:half_sizes")) == 1, "the runway surface"
+    assert recording.static("/points/p001/world", "Boxes3D:half_sizes")[0][1] == 22.5
 
 
 def test_not_demonstrable_point(campaign, recording):
@@ -212,7 +246,7 @@ def test_not_demonstrable_point(campaign, recording):
     result = campaign[1][2][1]
     assert not any(path.startswith(f"{prefix}/governing") for path in recording.chunks)
     _, matrix = recording.scalars(f"{prefix}/runs/deviation_m")
-    assert matrix.shape[1] == 3
+    assert matrix.shape[1] == 3 * 2 + 2
     # no run came back parallel: the last one tried is shown
     _, closest = recording.scalars(f"{prefix}/closest/deviation_m")
     np.testing.assert_array_equal(closest[:, 0], result.runs[-1].history.y)
@@ -258,7 +292,7 @@ def test_without_aircraft_no_body_but_cg_paths(tmp_path):
     path = rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), fx.vmcg_result())])
     rec = Recording(path)
     assert "/points/p1/world/airplane/body" not in rec.chunks
-    labels = rec.static("/points/p1/world/trajectories", "LineStrips3D:labels")
+    labels = rec.static("/points/p1/world", "LineStrips3D:labels")
     assert "CG" in labels and "right main gear" not in labels
 
 
@@ -271,7 +305,7 @@ def test_histories_not_kept(tmp_path):
     assert "/points/p1/runs/deviation_m" not in rec.chunks
     _, dev = rec.scalars("/points/p1/governing/deviation_m")
     np.testing.assert_array_equal(dev[:, 0], governing.history.y)
-    _, text = rec.column("/points/p1/search/log", "TextLog:text", "search_step")
+    _, text = rec.column("/points/p1/search", "TextLog:text", "search_step")
     assert "sets V_MCG" in text[4][0], "found by its speed"
 
 
@@ -359,13 +393,13 @@ def test_real_search_reads_back_equal(real):
         np.testing.assert_allclose(t, h.t, rtol=0, atol=1e-9)
         np.testing.assert_array_equal(values.reshape(signal.values(h).shape), signal.values(h), err_msg=signal.name)
     _, matrix = recording.scalars("/points/real/runs/deviation_m")
-    assert matrix.shape[1] == len(result.runs)
+    assert matrix.shape[1] == 2 * len(result.runs) + 2
 
 
 def test_real_main_gear_track_matches_the_physics(real):
     """The failed-side main-gear track drawn from the aircraft's gear geometry is the simulation's y_main_gear."""
     recording, result = real
-    labels = recording.static("/points/real/world/trajectories", "LineStrips3D:labels")
-    strips = recording.static("/points/real/world/trajectories", "LineStrips3D:strips")
+    labels = recording.static("/points/real/world", "LineStrips3D:labels")
+    strips = recording.static("/points/real/world", "LineStrips3D:strips")
     right = np.array(strips[labels.index("right main gear")])
     np.testing.assert_allclose(right[:, 1], result.governing.history.y_main_gear, atol=1e-3)  # float32
