@@ -106,12 +106,12 @@ def search_model(
     limit = conditions.deviation_limit
     runs: list[EngineFailureRun] = []
 
-    def simulate(V: float, keep: bool = keep_histories) -> EngineFailureRun:
+    def simulate(V: float) -> EngineFailureRun:
         # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
         # centerline has failed: stop it there, d_max is then a lower bound.
         stop = 2.0 * limit + (model.p[P.YM] if conditions.deviation_at == "main_gear" else 0.0)
         run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
-                        stop_deviation=stop, keep_history=keep)
+                        stop_deviation=stop, keep_history=keep_histories)
         runs.append(run)
         return run
 
