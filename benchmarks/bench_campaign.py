@@ -15,16 +15,14 @@ Prints the wall time and points per second of each, then a last line
 
 from __future__ import annotations
 
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))  # run from a checkout without installing the package
 
-from flighttest.campaign import load_campaign  # noqa: E402
-from flighttest.runner import DaskExecutor, LocalExecutor, run_campaign  # noqa: E402
+from flighttest.campaign import load_campaign
+from flighttest.runner import DaskExecutor, LocalExecutor, run_campaign
 
 CAMPAIGN = f"""\
 format: flighttest-campaign/1

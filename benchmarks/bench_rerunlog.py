@@ -24,12 +24,11 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))  # run from a checkout without installing the package
 
-from flighttest import rerunlog  # noqa: E402
-from flighttest.aircraft import load_aircraft  # noqa: E402
-from flighttest.conditions import GroundConditions  # noqa: E402
-from flighttest.ground import find_vmcg  # noqa: E402
+from flighttest import rerunlog
+from flighttest.aircraft import load_aircraft
+from flighttest.conditions import GroundConditions
+from flighttest.ground import find_vmcg
 
 MATRIX = list(itertools.product(
     [40e3 + 2e3 * i for i in range(10)],  # weight [kg]

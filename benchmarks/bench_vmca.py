@@ -13,20 +13,18 @@ Prints a last line ``vmca_sweep_1e5_ms=<median> baseline_ms=<median> ratio=<base
 from __future__ import annotations
 
 import statistics
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))  # run from a checkout without installing the package
 
-from flighttest import AirConditions, load_aircraft  # noqa: E402
-from flighttest.air import vmca_sweep  # noqa: E402
-from flighttest.air.vmca import POUND  # noqa: E402
-from flighttest.atmosphere import isa  # noqa: E402
-from flighttest.constants import G0  # noqa: E402
+from flighttest import AirConditions, load_aircraft
+from flighttest.air import vmca_sweep
+from flighttest.air.vmca import POUND
+from flighttest.atmosphere import isa
+from flighttest.constants import G0
 
 N = 100_000
 AIRCRAFT = ROOT / "campaigns" / "aircraft" / "b747-100.yaml"

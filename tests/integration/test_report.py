@@ -1,16 +1,14 @@
 """The report end to end: HTML and PDF from a run directory, and `flighttest report` through the CLI."""
 
 import re
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import report_fixtures as fx  # noqa: E402
+import report_fixtures as fx
 
-from flighttest.cli import main  # noqa: E402
-from flighttest.report import render_report  # noqa: E402
+from flighttest.cli import main
+from flighttest.report import render_report
 
 HOSTILE = 'Campaign <script>alert("x")</script> & co'
 

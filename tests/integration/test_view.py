@@ -18,8 +18,7 @@ from flighttest.cli import view
 ROOT = Path(__file__).resolve().parents[2]
 RERUN = str(Path(sys.executable).parent / "rerun")
 
-sys.path.insert(0, str(ROOT / "tests"))
-import rerun_fixtures as fx  # noqa: E402
+import rerun_fixtures as fx
 
 
 @pytest.fixture

@@ -1,15 +1,13 @@
 """Report figures: deterministic SVG, the limit line, the controllable window, distinct outcome markers."""
 
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import report_fixtures as fx  # noqa: E402
+import report_fixtures as fx
 
-from flighttest.report import figures  # noqa: E402
-from flighttest.report.context import build_context  # noqa: E402
+from flighttest.report import figures
+from flighttest.report.context import build_context
 
 
 @pytest.fixture(scope="module")

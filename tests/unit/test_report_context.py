@@ -2,16 +2,14 @@
 
 import json
 import math
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import report_fixtures as fx  # noqa: E402
+import report_fixtures as fx
 
-from flighttest.errors import InputError  # noqa: E402
-from flighttest.report.context import DETAIL_MAX, build_context, governing_points, load_records  # noqa: E402
+from flighttest.errors import InputError
+from flighttest.report.context import DETAIL_MAX, build_context, governing_points, load_records
 
 KT = 1852.0 / 3600.0
 

@@ -18,8 +18,7 @@ from rerun.chunk import RrdReader
 from flighttest import rerunlog
 from flighttest.rerunlog import SIGNALS, point_path, run_series_order, search_samples
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import rerun_fixtures as fx  # noqa: E402
+import rerun_fixtures as fx
 
 RERUN = str(Path(sys.executable).parent / "rerun")
 
