@@ -1,0 +1,59 @@
+"""Hypothesis properties of the ground-run model: mirror symmetry and orderings (STYLE.md sec. 5)."""
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
+
+from flighttest import GroundConditions, load_aircraft
+from flighttest.ground import find_vmcg, simulate_engine_failure
+
+AIRCRAFT = load_aircraft(Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml")
+
+masses = st.floats(44_000.0, 61_000.0)
+cgs = st.floats(0.12, 0.38)
+delays = st.floats(0.3, 2.4)
+speeds = st.floats(25.0, 58.0)
+crosswinds = st.floats(-5.0, 5.0)  # crosswind component, from the right positive [m/s]
+
+
+@settings(max_examples=25, deadline=None)
+@given(mass=masses, cg=cgs, t_pd=delays, V_ef=speeds, crosswind=crosswinds)
+@example(mass=54_000.0, cg=0.25, t_pd=1.5, V_ef=39.8, crosswind=0.0)
+def test_mirror_failure_in_mirror_wind_is_the_mirror_image(mass, cg, t_pd, V_ef, crosswind):
+    point = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, wind_speed=abs(crosswind),
+                             wind_from=math.copysign(math.pi / 2, crosswind))
+    right = simulate_engine_failure(AIRCRAFT, point, V_ef, failed_engine="right_outboard").history
+    mirrored = replace(point, wind_from=-point.wind_from)
+    left = simulate_engine_failure(AIRCRAFT, mirrored, V_ef, failed_engine="left_outboard").history
+    assert len(left.t) == len(right.t)
+    scale = max(1.0, float(np.max(np.abs(right.y))))
+    assert np.max(np.abs(right.y + left.y)) < 1e-8 * scale
+    assert np.max(np.abs(right.psi + left.psi)) < 1e-9
+    assert np.max(np.abs(right.delta_r + left.delta_r)) < 1e-9
+    assert np.allclose(right.V, left.V, rtol=1e-12, atol=1e-9)
+
+
+@settings(max_examples=15, deadline=None)
+@given(mass=masses, cg=cgs, t_pd=st.floats(0.3, 2.0), extra=st.floats(0.1, 0.6))
+def test_a_longer_delay_never_lowers_vmcg(mass, cg, t_pd, extra):
+    point = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, failed_engine="right_outboard")
+    early, late = find_vmcg(AIRCRAFT, point), find_vmcg(AIRCRAFT, replace(point, t_pd=t_pd + extra))
+    V_early = math.inf if early.V_mcg is None else early.V_mcg
+    V_late = math.inf if late.V_mcg is None else late.V_mcg
+    assert V_late >= V_early - early.tolerance
+
+
+@settings(max_examples=15, deadline=None)
+@given(mass=masses, cg=cgs, t_pd=delays, V_ef=speeds)
+def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, cg, t_pd, V_ef):
+    run = simulate_engine_failure(AIRCRAFT, GroundConditions(mass=mass, cg=cg, t_pd=t_pd), V_ef,
+                                  failed_engine="right_outboard")
+    h = run.history
+    assert np.all(h.y >= -1e-9), "a right failure never takes the CG left of the centerline before parallel"
+    assert np.all(np.diff(h.V) > 0), "the operating engines keep accelerating the airplane"
+    assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-9)
