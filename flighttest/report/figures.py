@@ -356,9 +356,10 @@ def figure_matrix(matrix: dict) -> Figure:
     with figure_style("matrix"):
         ncols = 2
         nrows = math.ceil(len(factors) / ncols)
-        fig = Figure(figsize=(7.0, 2.6 * nrows))
-        fig.subplots_adjust(left=0.09, right=0.98, bottom=0.12 / nrows, top=1 - 0.06 / nrows, wspace=0.28,
-                            hspace=0.45)
+        height = 2.6 * nrows  # [in]; margins in inches, so that the x labels fit at any row count
+        fig = Figure(figsize=(7.0, height))
+        fig.subplots_adjust(left=0.09, right=0.98, bottom=0.6 / height, top=1 - 0.15 / height, wspace=0.28,
+                            hspace=0.5)
         axes = np.atleast_1d(fig.subplots(nrows, ncols)).ravel()
         for ax, factor in zip(axes, factors):
             plot_vmcg_against(matrix["points"], factor, ax=ax)
