@@ -78,8 +78,9 @@ def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, r
     aux, aux1 = np.zeros(n_aux), np.zeros(n_aux)
     fi = int(p[P.FAILED])
     side = 0.0 if fi < 0 else math.copysign(1.0, ey[fi])
-    n1 = max(1, int(math.ceil(t_pd / h - 1e-9)))
-    h1 = t_pd / n1
+    # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
+    n1 = int(math.ceil(t_pd / h - 1e-9)) if t_pd > 0.0 else 0
+    h1 = t_pd / n1 if n1 > 0 else h
     t = 0.0
     k = 0
     n_rec = 0

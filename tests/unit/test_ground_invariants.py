@@ -132,3 +132,12 @@ def test_critical_on_a_symmetric_airplane_without_crosswind_is_either_outboard(a
     assert abs(left.V_mcg - right.V_mcg) < 1e-9
     assert critical.failed_engine == "right_outboard" and critical.V_mcg == right.V_mcg
     assert aircraft.engines_mirror_symmetric()
+
+
+def test_an_instant_reaction_is_the_limit_of_short_delays(aircraft, cond):
+    instant = find_vmcg(aircraft, replace(cond, t_pd=0.0))
+    short = find_vmcg(aircraft, replace(cond, t_pd=0.02))
+    assert instant.status == "ok" and instant.governing.summary.ended_by == "parallel"
+    assert instant.governing.history.delta_r[1] > 0.0, "full rudder is commanded from the cut"
+    assert instant.V_mcg <= short.V_mcg + instant.tolerance
+    assert short.V_mcg - instant.V_mcg < 1.0
