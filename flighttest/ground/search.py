@@ -118,8 +118,10 @@ def search_model(
     def passes(run: EngineFailureRun) -> bool:
         return run.summary.outcome == "recovered"
 
-    # Downward scan from just below V_R: not_parallel ... recovered ... first failure.
+    # Downward scan from just below V_R: not_parallel ... recovered ... first failure. The lowest
+    # speed keeps the ground speed at V_min or more in a headwind (ground speed = TAS + P.WX).
     V_R = float(tas_to_cas(model.p[P.VR], model.atmosphere))
+    V_min = max(V_min, float(tas_to_cas(V_min - model.p[P.WX], model.atmosphere)))
     V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
     lowest_pass = lower_fail = None
     for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):

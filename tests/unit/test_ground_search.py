@@ -96,3 +96,21 @@ def test_pedal_force_limited_rudder_raises_vmcg(aircraft):
 
 def test_larger_limit_lowers_vmcg(aircraft):
     assert find_vmcg(aircraft, replace(cond(1.5), deviation_limit=12.0)).V_mcg < find_vmcg(aircraft, cond(1.5)).V_mcg
+
+
+def test_a_strong_headwind_keeps_every_run_rolling_forward(aircraft):
+    # 20 m/s of headwind: the lowest engine-failure speed tried still has the airplane rolling.
+    windy = replace(cond(1.5), wind_speed=20.0, wind_from=0.0)
+    result = find_vmcg(aircraft, windy)
+    assert min(r.summary.V_ef for r in result.runs) >= 25.0 - 1e-9
+    assert result.status == "ok"
+
+
+def test_headwind_is_favourable_and_tailwind_adverse(aircraft):
+    # At a given airspeed a headwind means less ground speed, so the path drifts less far before it
+    # is parallel again: V_MCG (an airspeed) falls with headwind, rises with tailwind -- why the
+    # tests are flown in light wind and the results reduced to zero wind (REGULATIONS.md).
+    calm = find_vmcg(aircraft, cond(1.5)).V_mcg
+    head = find_vmcg(aircraft, replace(cond(1.5), wind_speed=5.0, wind_from=0.0)).V_mcg
+    tail = find_vmcg(aircraft, replace(cond(1.5), wind_speed=2.5, wind_from=math.pi)).V_mcg
+    assert head < calm - 0.3 < calm + 0.3 < tail
