@@ -182,6 +182,9 @@ def run_model(
     p = model.p
     # The airplane runs along the centerline into the wind: ground speed = TAS - headwind.
     V0 = tas + p[P.WX]
+    if V0 < 1.0:
+        raise ValueError(f"an engine failure at {V_ef:.2f} m/s CAS in this wind is a ground speed of {V0:.2f} m/s: "
+                         "the takeoff-run model needs the airplane rolling (>= 1 m/s)")
     psi0 = 0.0
     if p[P.WY] != 0.0:
         p, psi0 = _crosswind_trim(model, V0)

@@ -141,3 +141,8 @@ def test_an_instant_reaction_is_the_limit_of_short_delays(aircraft, cond):
     assert instant.governing.history.delta_r[1] > 0.0, "full rudder is commanded from the cut"
     assert instant.V_mcg <= short.V_mcg + instant.tolerance
     assert short.V_mcg - instant.V_mcg < 1.0
+
+
+def test_a_failure_before_the_airplane_rolls_is_refused(aircraft, cond):
+    with pytest.raises(ValueError, match="ground speed"):
+        simulate_engine_failure(aircraft, replace(cond, wind_speed=10.0), 5.0)
