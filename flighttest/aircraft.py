@@ -283,6 +283,7 @@ class Controls(_Model):
     aileron_limit: PositiveAngle  #: full aileron [rad]
     aileron_time_constant: Time = 0.1  #: [s]
     elevator_limit: PositiveAngle  #: elevator travel either way [rad]
+    elevator_time_constant: Time = 0.1  #: [s]
 
     def rudder_limit_at(self, q: float) -> float:
         """Usable rudder [rad] at dynamic pressure ``q`` [Pa]."""

@@ -73,6 +73,7 @@ controls:
   aileron_limit: "20 deg"            # [estimated]
   aileron_time_constant: "0.1 s"     # [estimated]
   elevator_limit: "20 deg"           # [estimated]
+  elevator_time_constant: "0.1 s"    # [estimated]
 
 takeoff:
   rotation_speed: "60.67 m/s"           # [calibrated] 218 km/h, in the range of the class

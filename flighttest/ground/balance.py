@@ -27,7 +27,7 @@ from ..conditions import GroundConditions
 from ..results import BalanceResult
 from .forces import engine_thrust, gear_loads
 from .parameters import GroundModel, P, build_model
-from .pilot import full_rudder
+from .pilot import elevator_command, full_rudder
 from .search import resolve_failed_engines
 
 __all__ = ["balance_vmcg", "balance_residual"]
@@ -80,9 +80,10 @@ def balance_residual(model: GroundModel, Va: float, method: str = "aero_thrust")
         delta_a = -(p[P.CLB] * beta + p[P.CLDR] * delta_r + L_T / qSb) / p[P.CLDA]
         delta_a = min(max(delta_a, -p[P.DAMAX]), p[P.DAMAX])
         L_A = qSb * (p[P.CLB] * beta + p[P.CLDR] * delta_r + p[P.CLDA] * delta_a)
-        N_L, N_R, N_n, c_L, c_R, c_n, _ = gear_loads(
-            Va, beta, 0.0, N_total, L_A + L_T, p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc, p, model.tire_slip, model.tire_K
-        )
+        M_0, M_de = p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc
+        N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(Va, beta, 0.0, N_total, L_A + L_T, M_0, M_de,
+                                                  elevator_command(N_total, M_0, M_de, p), p, model.tire_slip,
+                                                  model.tire_K)
         F_L, F_R, F_n = c_L * N_L, c_R * N_R, c_n * N_n
         Y = qS * (p[P.CYB] * beta + p[P.CYDR] * delta_r + p[P.CYDA] * delta_a) + F_L + F_R + F_n
         N = (qSb * (p[P.CNB] * beta + p[P.CNDR] * delta_r + p[P.CNDA] * delta_a) + N_T

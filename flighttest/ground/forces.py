@@ -12,7 +12,6 @@ import math
 from numba import njit
 
 from .parameters import P
-from .pilot import elevator_for_nose_load
 
 __all__ = ["airflow", "aerodynamics", "engine_thrust", "tire_side_force_ratio", "gear_loads"]
 
@@ -91,14 +90,13 @@ def tire_side_force_ratio(slip, tire_slip, tire_K):
 
 
 @njit(cache=True)
-def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip, tire_K):
+def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, delta_e, p, tire_slip, tire_K):
     """Wheel loads and tire forces from the vertical, roll and pitch balances (HUANG 2011 eqs 13-18).
 
     Once the slip angle of each wheel is known from the kinematics (eqs 15-17), every friction
     force is linear in its wheel's normal load (F_x = -mu N, F_y = c N), so the nine unknowns of
-    the printed eq. 18 reduce to three normal loads. The elevator (pilot, eq. 23) holds the nose
-    wheel lightly loaded, at a set fraction of the load on the wheels: the pitch balance gives the
-    elevator for that load, clipped to its limit, and then the nose load itself.
+    the printed eq. 18 reduce to three normal loads; the pitch balance with the elevator
+    ``delta_e`` gives the nose load.
 
     Parameters
     ----------
@@ -112,11 +110,13 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip
         Pitching moment of aerodynamics (elevator neutral) and thrust [N m].
     M_de : float
         Pitching moment per radian of elevator [N m/rad].
+    delta_e : float
+        Elevator deflection [rad] (the pilot's, :func:`flighttest.ground.pilot.elevator_command`).
 
     Returns
     -------
-    N_L, N_R, N_n, c_L, c_R, c_n, delta_e : float
-        Normal loads [N], side-force ratios F_y / N [-] and elevator [rad].
+    N_L, N_R, N_n, c_L, c_R, c_n : float
+        Normal loads [N] and side-force ratios F_y / N [-].
     """
     xm, xn, ym, h, mu = p[P.XM], p[P.XN], p[P.YM], p[P.H], p[P.MU]
     cb, sb = V * math.cos(beta_k), V * math.sin(beta_k)
@@ -127,10 +127,9 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip
     if p[P.NOSE_FIXED] > 0.5:
         c_n = tire_side_force_ratio(math.atan2(sb + xn * r, cb), tire_slip, tire_K)
     if N_total <= 0.0:
-        return 0.0, 0.0, 0.0, c_L, c_R, c_n, 0.0
+        return 0.0, 0.0, 0.0, c_L, c_R, c_n
     # Pitch balance, eq. 14 M row with F_x = -mu N:  M_app - x_m N_m + x_n N_n - h mu N_total = 0,
     # N_m = N_total - N_n  =>  N_n (x_m + x_n) = (x_m + h mu) N_total - M_app.
-    delta_e = elevator_for_nose_load(p[P.NNLOAD] * N_total, N_total, M_applied_0, M_de, p)
     N_n = ((xm + h * mu) * N_total - (M_applied_0 + M_de * delta_e)) / (xm + xn)
     N_n = min(max(N_n, 0.0), N_total)
     N_m = N_total - N_n
@@ -139,4 +138,4 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, p, tire_slip
     denom = 2.0 * ym - h * (c_L - c_R)
     d = (-L_applied + h * (0.5 * (c_L + c_R) * N_m + c_n * N_n)) / denom
     d = min(max(d, -0.5 * N_m), 0.5 * N_m)
-    return 0.5 * N_m + d, 0.5 * N_m - d, N_n, c_L, c_R, c_n, delta_e
+    return 0.5 * N_m + d, 0.5 * N_m - d, N_n, c_L, c_R, c_n

@@ -2,7 +2,7 @@
 
 State (SI): x, y position of the CG on the runway (x along the centerline from the cut, y right
 of it), V path speed, chi track angle, psi heading (both from the runway direction, right / nose
-right positive), r yaw rate, and the rudder and aileron deflections behind their lags.
+right positive), r yaw rate, and the rudder, aileron and elevator deflections behind their lags.
 
     m dV/dt     = A_xk + T_xk + G_xk + W_xk
     m V dchi/dt = A_yk + T_yk + G_yk + W_yk
@@ -23,7 +23,7 @@ from numba import njit
 
 from .forces import aerodynamics, airflow, engine_thrust, gear_loads
 from .parameters import P
-from .pilot import aileron_command, rudder_command
+from .pilot import aileron_command, elevator_command, rudder_command
 
 __all__ = ["S", "A", "derivatives", "N_STATE"]
 
@@ -39,9 +39,10 @@ class S(IntEnum):
     R = 5
     DR = 6
     DA = 7
+    DE = 8
 
 
-N_STATE = 8
+N_STATE = 9
 
 
 class A(IntEnum):
@@ -50,14 +51,13 @@ class A(IntEnum):
     VA = 0
     BETA = 1
     Q = 2
-    DE = 3
-    NL = 4
-    NR = 5
-    NN = 6
-    FYL = 7
-    FYR = 8
-    FYN = 9
-    THRUST = 10
+    NL = 3
+    NR = 4
+    NN = 5
+    FYL = 6
+    FYR = 7
+    FYN = 8
+    THRUST = 9
 
 
 @njit(cache=True)
@@ -99,9 +99,10 @@ def derivatives(t, s, reacted, p, engine_y, engine_lt, tire_slip, tire_K, rudder
     # Wheels, eqs 13-18: the normal loads carry weight less lift and thrust lift.
     qSc = q * p[P.S] * p[P.C]
     N_total = p[P.MASS] * p[P.G] + Fz
-    N_L, N_R, N_n, c_L, c_R, c_n, delta_e = gear_loads(
-        V, beta_k, r, N_total, L_A + L_T, p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc, p, tire_slip, tire_K
-    )
+    M_0, M_de = p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc
+    delta_e = s[S.DE]
+    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(V, beta_k, r, N_total, L_A + L_T, M_0, M_de, delta_e, p,
+                                              tire_slip, tire_K)
     mu = p[P.MU]
     Fy_L, Fy_R, Fy_n = c_L * N_L, c_R * N_R, c_n * N_n
     Fx += -mu * (N_L + N_R + N_n)
@@ -125,11 +126,11 @@ def derivatives(t, s, reacted, p, engine_y, engine_lt, tire_slip, tire_K, rudder
     da_cmd = aileron_command(reacted, q * p[P.S] * p[P.B], L_A - p[P.CLDA] * delta_a * q * p[P.S] * p[P.B] + L_T, p)
     ds[S.DR] = (dr_cmd - delta_r) / p[P.TR]
     ds[S.DA] = (da_cmd - delta_a) / p[P.TA]
+    ds[S.DE] = (elevator_command(N_total, M_0, M_de, p) - delta_e) / p[P.TE]  # eq. 23, Fig. 3
 
     aux[A.VA] = Va
     aux[A.BETA] = beta
     aux[A.Q] = q
-    aux[A.DE] = delta_e
     aux[A.NL] = N_L
     aux[A.NR] = N_R
     aux[A.NN] = N_n

@@ -70,6 +70,7 @@ class P(IntEnum):
     FAILED = 42  # index of the failed engine, -1 for none
     DR0 = 43  # rudder held before the reaction (crosswind trim) [rad]
     VR = 44  # rotation speed as true airspeed [m/s]
+    TE = 45  # elevator time constant [s]
 
 
 @dataclass(frozen=True)
@@ -148,7 +149,7 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     p[P.PHIT] = prop.installation_angle
     p[P.TP] = prop.spool_down_time_constant
     p[P.CDWM] = prop.windmill_coefficient(g.wing_area)
-    p[P.TR], p[P.TA] = ctl.rudder_time_constant, ctl.aileron_time_constant
+    p[P.TR], p[P.TA], p[P.TE] = ctl.rudder_time_constant, ctl.aileron_time_constant, ctl.elevator_time_constant
     p[P.DRMAX], p[P.DAMAX], p[P.DEMAX] = ctl.rudder_limit, ctl.aileron_limit, ctl.elevator_limit
     p[P.NNLOAD] = aircraft.takeoff.nose_wheel_load
     nose = conditions.nose_wheel or gear.nose_wheel

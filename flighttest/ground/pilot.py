@@ -7,10 +7,9 @@
 - Aileron (eq. 22): zero until t_pd, then the deflection that keeps the wings level, i.e. that
   cancels the aerodynamic and thrust rolling moment, within its limit. The model has no roll
   degree of freedom; the wheels carry what the aileron does not.
-- Elevator (eq. 23): the pilot keeps the nose wheel "touching the ground slightly": the
-  deflection that holds the nose-wheel load at a light set fraction of the load on the wheels,
-  within the elevator's limit (delta_e1 / delta_e2 of eq. 23 are whatever achieves that). Pitch
-  is not a degree of freedom, so the elevator lag is not modelled.
+- Elevator (eq. 23): the pilot keeps the nose wheel "touching the ground slightly": he commands
+  the deflection that holds the nose-wheel load at a light set fraction of the load on the
+  wheels, within the elevator's limit (delta_e1 / delta_e2 of eq. 23 are whatever achieves that).
 - Surfaces follow their commands through first-order lags, 1 / (T s + 1) (Fig. 3).
 """
 
@@ -20,7 +19,7 @@ from numba import njit
 
 from .parameters import P
 
-__all__ = ["rudder_command", "aileron_command", "elevator_for_nose_load", "full_rudder"]
+__all__ = ["rudder_command", "aileron_command", "elevator_command", "elevator_for_nose_load", "full_rudder"]
 
 
 @njit(cache=True)
@@ -61,6 +60,16 @@ def aileron_command(reacted, qSb, L_other, p):
         return 0.0
     da = -L_other / (qSb * p[P.CLDA])
     return min(max(da, -p[P.DAMAX]), p[P.DAMAX])
+
+
+@njit(cache=True)
+def elevator_command(N_total, M_applied_0, M_de, p):
+    """Elevator the pilot commands [rad] (eq. 23): the light nose-wheel load ``P.NNLOAD`` x N_total.
+
+    ``N_total`` is the load on the wheels [N], ``M_applied_0`` the pitching moment with the
+    elevator neutral [N m], ``M_de`` the pitching moment per radian of elevator [N m/rad].
+    """
+    return elevator_for_nose_load(p[P.NNLOAD] * N_total, N_total, M_applied_0, M_de, p)
 
 
 @njit(cache=True)

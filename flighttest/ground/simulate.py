@@ -57,6 +57,14 @@ def _gear_y(s, side, p):
 
 
 @njit(cache=True)
+def _steady_elevator(s, p, ey, elt, ts, tk, rq, rl, ds, aux):
+    """The elevator the pilot holds at state ``s`` before the cut (its command, settled) [rad]."""
+    s[S.DE] = 0.0
+    derivatives(0.0, s, False, p, ey, elt, ts, tk, rq, rl, ds, aux)
+    return ds[S.DE] * p[P.TE]
+
+
+@njit(cache=True)
 def _record(hist_t, hist_s, hist_aux, n, t, s, aux):
     """Store time, state and outputs as row ``n`` of the history; return the next row."""
     hist_t[n] = t
@@ -76,6 +84,7 @@ def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, r
     new = np.zeros(N_STATE)
     k1, k2, k3, k4, tmp = np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE)
     aux, aux1 = np.zeros(n_aux), np.zeros(n_aux)
+    s[S.DE] = _steady_elevator(s, p, ey, elt, ts, tk, rq, rl, k1, aux)
     fi = int(p[P.FAILED])
     side = 0.0 if fi < 0 else math.copysign(1.0, ey[fi])
     # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
@@ -235,6 +244,7 @@ def _crosswind_trim(model: GroundModel, V0: float) -> tuple[np.ndarray, float]:
         p[P.DR0] = z[0]
         s = np.zeros(N_STATE)
         s[S.V], s[S.PSI], s[S.DR] = V0, z[1], z[0]
+        s[S.DE] = _steady_elevator(s, p, *args, ds, aux)
         derivatives(0.0, s, False, p, *args, ds, aux)
         return np.array([ds[S.CHI], ds[S.R]])
 
@@ -274,7 +284,7 @@ def _history(model: GroundModel, t, s, aux) -> TimeHistory:
         r=s[:, S.R].copy(),
         delta_r=s[:, S.DR].copy(),
         delta_a=s[:, S.DA].copy(),
-        delta_e=aux[:, A.DE].copy(),
+        delta_e=s[:, S.DE].copy(),
         thrust=aux[:, A.THRUST:].copy(),
         N_main_left=aux[:, A.NL].copy(),
         N_main_right=aux[:, A.NR].copy(),

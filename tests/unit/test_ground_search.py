@@ -48,7 +48,7 @@ def test_narrow_window_is_found_whatever_the_scan_step(aircraft, scan_step):
 
 @pytest.mark.parametrize("scan_step", [2.0, 10.0])
 def test_no_false_vmcg_when_the_window_has_closed(aircraft, scan_step):
-    for t_pd in (2.2, 2.5):
+    for t_pd in (2.25, 2.5):
         assert brute_force(aircraft, cond(t_pd), step=0.1) is None
         result = find_vmcg(aircraft, cond(t_pd), scan_step=scan_step)
         assert result.status == "not_demonstrable" and result.V_mcg is None
