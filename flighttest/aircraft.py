@@ -139,13 +139,6 @@ class TireCurve(_Model):
             raise ValueError("K must be non-negative (the tire force opposes the slip)")
         return self
 
-    def side_force_ratio(self, beta):
-        """F_y / N [-] for slip angle ``beta`` [rad] (odd in beta, opposing the slip)."""
-        slip, K = np.asarray(self.slip), np.asarray(self.K)
-        a = np.abs(beta)
-        ratio = np.where(a < slip[-1], np.interp(a, slip, K) * a, K[-1] * slip[-1])
-        return -np.sign(beta) * ratio
-
 
 class Gear(_Model):
     """Tricycle landing gear."""
@@ -285,12 +278,14 @@ class Controls(_Model):
     elevator_limit: PositiveAngle  #: elevator travel either way [rad]
     elevator_time_constant: Time = 0.1  #: [s]
 
-    def rudder_limit_at(self, q: float) -> float:
-        """Usable rudder [rad] at dynamic pressure ``q`` [Pa]."""
+    def rudder_limit_at(self, q):
+        """Usable rudder [rad] at dynamic pressure ``q`` [Pa] (float or array): the lesser of the
+        limit and the schedule. The compiled ground model has its own copy
+        (:func:`flighttest.ground.pilot.full_rudder`)."""
         if self.rudder_schedule is None:
-            return self.rudder_limit
+            return np.full(np.shape(q), self.rudder_limit) if np.ndim(q) else self.rudder_limit
         s = self.rudder_schedule
-        return min(self.rudder_limit, float(np.interp(q, s.dynamic_pressure, s.limit)))
+        return np.minimum(self.rudder_limit, np.interp(q, s.dynamic_pressure, s.limit))
 
 
 class Takeoff(_Model):

@@ -104,18 +104,6 @@ def _failed_engine_index(aircraft: Aircraft, name: str) -> int:
     return right[0] if right else outboard[0]
 
 
-def _rudder_limit_function(controls):
-    """Usable rudder magnitude [rad] against dynamic pressure [Pa], vectorised.
-
-    The array form of :meth:`flighttest.aircraft.Controls.rudder_limit_at`: the lesser of the
-    rudder limit and the schedule (e.g. from the 667 N pedal force of 25.149(d)).
-    """
-    schedule = controls.rudder_schedule
-    if schedule is None:
-        return lambda q: np.full(np.shape(q), controls.rudder_limit)
-    return lambda q: np.minimum(controls.rudder_limit, np.interp(q, schedule.dynamic_pressure, schedule.limit))
-
-
 def _balance(aircraft: Aircraft, conditions: AirConditions) -> _Balance:
     missing = aircraft.missing_for("vmca")
     if missing:
@@ -158,7 +146,7 @@ def _balance(aircraft: Aircraft, conditions: AirConditions) -> _Balance:
         l=(air.C_l_beta, air.C_l_da, air.C_l_dr),
         rudder_sign=float(side),
         aileron_limit=controls.aileron_limit,
-        rudder_limit=_rudder_limit_function(controls),
+        rudder_limit=controls.rudder_limit_at,
         thrust=thrust,
         speed_dependent=thrust_varies or controls.rudder_schedule is not None,
     )
