@@ -2,9 +2,10 @@
 
 Points are drawn evenly from the 1,000-point campaign of ``bench_campaign.py`` (the example
 four-engine aircraft over 10 weights x 5 CG positions x 5 pilot delays x 4 runway altitudes,
-critical engine). For each point: ``find_vmcg(..., keep_histories=True)`` (what the log needs),
-then ``log_points`` of its result into its own part file with the aircraft, as a worker does;
-at the end ``merge_parts`` of all the parts, whose time is shared over the points.
+critical engine). For each point: ``find_vmcg(..., keep_histories=True)`` (what the log needs);
+per batch of ``MAX_BATCH`` points, ``log_points`` of their results into one part file with the
+aircraft, as a worker does; at the end ``merge_parts`` of all the parts, whose time is shared
+over the points.
 
 The same is done with ``keep_histories=False`` (only the governing run has a history, what the
 runner's evaluator asks for today). Prints, per mode, the runs and samples logged and
@@ -29,6 +30,8 @@ from flighttest import rerunlog
 from flighttest.aircraft import load_aircraft
 from flighttest.conditions import GroundConditions
 from flighttest.ground import find_vmcg
+from flighttest.runner import MAX_BATCH
+from flighttest.store import RunDirectory
 
 MATRIX = list(itertools.product(
     [40e3 + 2e3 * i for i in range(10)],  # weight [kg]
@@ -56,31 +59,36 @@ def measure(aircraft, points, keep_histories: bool) -> None:
     compute = log = 0.0
     runs = samples = 0
     with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp)
+        out = RunDirectory.prepare(Path(tmp) / "run")
+        batch = []
         for i, (mass, cg, t_pd, altitude) in enumerate(points):
             conditions = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, altitude=altitude)
             record = {"point_id": f"p{i:04d}", "kind": "vmcg", "label": f"{mass / 1e3:g} t {cg:.0%} {t_pd:g} s",
                       "conditions": {"weight_kg": mass, "cg_mac_percent": 100 * cg, "t_pd_s": t_pd,
-                                     "altitude_m": altitude}}
+                                     "altitude_m": altitude}, "rerun_part": f"part-{i // MAX_BATCH['vmcg']:05d}.rrd"}
             start = time.perf_counter()
             result = find_vmcg(aircraft, conditions, keep_histories=keep_histories)
-            middle = time.perf_counter()
-            rerunlog.log_points(out / "rerun" / f"part-{record['point_id']}.rrd", "bench", [(record, result)],
-                                aircraft=aircraft)
-            compute += middle - start
-            log += time.perf_counter() - middle
+            compute += time.perf_counter() - start
+            batch.append((record, result))
+            if len(batch) == MAX_BATCH["vmcg"] or i == len(points) - 1:
+                start = time.perf_counter()
+                rerunlog.log_points(out.rerun / record["rerun_part"], "bench", batch, aircraft=aircraft)
+                log += time.perf_counter() - start
+                for r, _ in batch:
+                    out.write_point(r)
+                batch = []
             histories = [r.history for r in result.runs if r.history is not None]
             if not histories and result.governing is not None:
                 histories = [result.governing.history]
             runs += len(histories)
             samples += sum(len(h.t) for h in histories)
         start = time.perf_counter()
-        merged = rerunlog.merge_parts(out, "bench")
+        merged = rerunlog.merge_parts(out.path, "bench")
         merge = time.perf_counter() - start
         size = merged.stat().st_size
     n = len(points)
     print(f"keep_histories={keep_histories}: {n} points, {runs / n:.1f} runs logged per point, {samples} samples; "
-          f"merge {merge:.2f} s, {size / 1e6:.1f} MB")
+          f"log {1e3 * log / n:.2f} ms/point, merge {merge:.2f} s ({1e3 * merge / n:.2f} ms/point), {size / 1e6:.1f} MB")
     log_ms, compute_ms = 1e3 * (log + merge) / n, 1e3 * compute / n
     print(f"log_ms={log_ms:.2f} compute_ms={compute_ms:.2f} ratio={log_ms / compute_ms:.3f}")
 

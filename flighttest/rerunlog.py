@@ -1,9 +1,14 @@
 """Time histories of a campaign's simulated runs as one Rerun recording (``.rrd``).
 
 Only reads result objects (:mod:`flighttest.results`); nothing here feeds back into the physics.
-A worker writes the points it ran to its own file with :func:`log_points`; the run merges the
-files into ``OUT/timehistories.rrd`` with :func:`merge_parts`, which also builds the default
-blueprint (:func:`default_blueprint`) from what the files contain.
+A worker writes each batch of points it ran to a part file of its own with :func:`log_points`;
+the run merges the parts into ``OUT/timehistories.rrd`` with :func:`merge_parts`, which also logs
+the V_MCA sweeps and builds the default blueprint (:func:`default_blueprint`).
+
+What logging costs is set by the number of component columns (each is a chunk column to build,
+encode and merge, about as costly as its values), not by the samples: series styles are given
+only where the blueprint's view defaults cannot give them, and all series of a panel share one
+entity.
 
 Layout of the recording (application id ``flighttest``, recording id = the run's id)
 -------------------------------------------------------------------------------------
@@ -15,17 +20,16 @@ to 1 kg).
     Markdown summary of the point (static).
 ``/points/<point_id>/governing/<signal>``
     The run that sets V_MCG, every signal group of :data:`SIGNALS` (one entity per plot panel:
-    ``deviation_m`` CG and main gear, ``distance_m``, ``speed_mps``, ``heading_deg`` heading, track
-    and path sideslip, ``yaw_rate_degps``, ``controls_deg`` rudder and aileron, ``thrust_kN``,
-    ``gear_forces_kN`` wheel loads and tire side forces), on its own ``sim_time`` samples (full
-    rate). When control was not demonstrable, ``closest/<signal>`` holds the closest attempt instead.
+    ``deviation_m`` CG and main gear with the +- limit lines, ``distance_m``, ``speed_mps``,
+    ``heading_deg`` heading, track and path sideslip, ``yaw_rate_degps``, ``controls_deg`` rudder
+    and aileron, ``thrust_kN``, ``gear_forces_kN`` wheel loads and tire side forces), on its own
+    ``sim_time`` samples (full rate). When control was not demonstrable, ``closest/<signal>``
+    holds the closest attempt instead.
 ``/points/<point_id>/runs/<signal>``
-    Every run of the search that kept its history (the governing one too), k series per run,
-    longest run first (:func:`run_series_order`), named ``#<step> V_ef ...``, at its
-    :func:`search_samples` (10 Hz, on the grid the runs share); a row holds the runs still going,
-    so an ended run simply stops (no NaN padding). ``runs/deviation_m`` starts with the +- deviation
-    limit lines. Components a panel does not show for every run (main gear, aileron) and the shown
-    run's series start hidden.
+    Every run of the search that kept its history (the governing one too), each signal of
+    :data:`RUN_SIGNALS`, k series per run, longest run first (:func:`run_series_order`), named
+    ``#<step> V_ef ...``, at its :func:`search_samples` (10 Hz, on the grid the runs share); a row
+    holds the runs still going, so an ended run simply stops (no NaN padding).
 ``/points/<point_id>/search``
     The search log (text) and, as scalars, the speeds tried, d_max and the limit, on ``search_step``.
 ``/points/<point_id>/world``
@@ -64,6 +68,7 @@ from .results import EngineFailureRun, TimeHistory, VmcaResult, VmcgResult
 
 __all__ = [
     "APPLICATION_ID",
+    "RUN_SIGNALS",
     "SIGNALS",
     "default_blueprint",
     "log_points",
@@ -110,8 +115,7 @@ class Signal:
     name: str  #: entity name, with its unit
     values: Callable[[TimeHistory], np.ndarray]  #: samples (``len(t)``, or ``len(t) x k``) in the unit
     series: Callable[[TimeHistory], list[str]]  #: name of each component
-    colors: tuple[tuple[int, int, int], ...] | None = None  #: RGB of each component (else the palette)
-    run_visible: tuple[bool, ...] | None = None  #: components drawn for every run in ``runs/`` (else all)
+    colors: tuple[tuple[int, int, int], ...] | None = None  #: RGB of each component (else the viewer's)
 
 
 def _names(*names: str) -> Callable[[TimeHistory], list[str]]:
@@ -122,29 +126,45 @@ def _gear_forces(h: TimeHistory) -> np.ndarray:
     return np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * _KN
 
 
-#: The signals logged for every run, in the units of their names (deg, kN, m, m/s); one entity each.
+_DISTANCE = Signal("distance_m", lambda h: h.x, _names("distance along the runway x"))
+_SPEED = Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), _names("CAS", "ground speed V_k"))
+_HEADING = Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi, h.beta_k]) * _DEG,
+                  _names("heading psi", "track chi", "path sideslip beta_k"))
+_YAW_RATE = Signal("yaw_rate_degps", lambda h: h.r * _DEG, _names("yaw rate r"))
+_THRUST = Signal("thrust_kN", lambda h: h.thrust * _KN, lambda h: list(h.engine_names))
+_GEAR_FORCES = Signal("gear_forces_kN", _gear_forces,
+                      _names("wheel load main left", "wheel load main right", "wheel load nose",
+                             "tire side force main left", "tire side force main right", "tire side force nose"))
+
+#: The signals of the shown run (``governing/`` or ``closest/``), in the units of their names (deg,
+#: kN, m, m/s); one entity each. Colors are given where the panel draws the shown run over the
+#: grey runs of the search; ``deviation_m`` also holds the +- limit lines (:func:`_log_shown`).
 SIGNALS: tuple[Signal, ...] = (
     Signal("deviation_m", lambda h: np.column_stack([h.y, h.y_main_gear]),
-           _names("CG deviation y", "outer main gear (failed side)"), (_BLUE, _TEAL), run_visible=(True, False)),
-    Signal("distance_m", lambda h: h.x, _names("distance along the runway x"), (_BLUE,)),
-    Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), _names("CAS", "ground speed V_k")),
-    Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi, h.beta_k]) * _DEG,
-           _names("heading psi", "track chi", "path sideslip beta_k"), (_BLUE, _ORANGE, _GREEN)),
-    Signal("yaw_rate_degps", lambda h: h.r * _DEG, _names("yaw rate r"), (_VIOLET,)),
+           _names("CG deviation y", "outer main gear (failed side)"), (_BLUE, _TEAL)),
+    _DISTANCE, _SPEED, _HEADING, _YAW_RATE,
     Signal("controls_deg", lambda h: np.column_stack([h.delta_r, h.delta_a]) * _DEG,
-           _names("rudder delta_r", "aileron delta_a"), (_BLUE, _ORANGE), run_visible=(True, False)),
-    Signal("thrust_kN", lambda h: h.thrust * _KN, lambda h: list(h.engine_names)),
-    Signal("gear_forces_kN", _gear_forces,
-           _names("wheel load main left", "wheel load main right", "wheel load nose",
-                  "tire side force main left", "tire side force main right", "tire side force nose")),
+           _names("rudder delta_r", "aileron delta_a"), (_BLUE, _ORANGE)),
+    _THRUST, _GEAR_FORCES,
+)
+
+#: The signals of every run of the search (``runs/``), one entity each, k series per run. The
+#: deviation is the CG's (the main gear's is in the search log and the shown run); rudder and
+#: aileron are apart so that the rudder panel draws the rudder of every run.
+RUN_SIGNALS: tuple[Signal, ...] = (
+    Signal("deviation_m", lambda h: h.y, _names("CG deviation y")),
+    _DISTANCE, _SPEED, _HEADING, _YAW_RATE,
+    Signal("rudder_deg", lambda h: h.delta_r * _DEG, _names("rudder delta_r")),
+    Signal("aileron_deg", lambda h: h.delta_a * _DEG, _names("aileron delta_a")),
+    _THRUST, _GEAR_FORCES,
 )
 
 #: Array fields of a TimeHistory the signals read (one sample per row).
 _HISTORY_ARRAYS = ("t", "x", "y", "y_main_gear", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a",
                    "thrust", "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
 
-#: Translucent grey of the search's runs in the deviation plot: the shown run shows through.
-_RUN_GREY = (*_GREY, 110)
+#: Line width of the shown run where it is drawn over the runs of the search [ui points].
+_SHOWN_WIDTH = 2.5
 
 
 def point_path(point_id: str) -> str:
@@ -152,26 +172,34 @@ def point_path(point_id: str) -> str:
     return f"/points/{rr.escape_entity_path_part(point_id)}"
 
 
-def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes]]]:
-    """Arrow type and Rerun field metadata of the components built here without the SDK's wrappers.
+def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]]:
+    """Arrow type, Rerun field metadata and an example row of the components built here without
+    the SDK's wrappers.
 
-    Taken once from columns the SDK builds, so that they are exactly what it would send.
+    Taken once from columns the SDK builds, so that they are exactly what it would send; the
+    example row is the value of the constant components (view coordinates, fill mode, labels off).
     """
     out = {}
     for archetype, fields in (
         (rr.Scalars, {"scalars": [0.0]}),
-        (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0], "visible_series": [True]}),
-        (rr.LineStrips3D, {"strips": [[[0, 0, 0], [1, 1, 1]]], "colors": [0], "radii": [1.0], "labels": ["a"]}),
+        (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0]}),
+        (rr.LineStrips3D, {"strips": [[[0, 0, 0], [1, 1, 1]]], "colors": [0], "radii": [1.0], "labels": ["a"],
+                           "show_labels": [False]}),
+        (rr.Boxes3D, {"centers": [[0, 0, 0]], "half_sizes": [[1, 1, 1]], "colors": [0], "labels": ["a"],
+                      "fill_mode": [rr.components.FillMode.Solid], "show_labels": [False]}),
+        (rr.Transform3D, {"translation": [[0, 0, 0]], "quaternion": [[0, 0, 0, 1]]}),
+        (rr.ViewCoordinates, {"xyz": [rr.ViewCoordinates.FRD]}),
     ):
         for column in archetype.columns(**fields).partition([1]):
             d = column.component_descriptor()
             meta = {b"rerun:archetype": d.archetype.encode(), b"rerun:component": d.component.encode(),
                     b"rerun:component_type": d.component_type.encode(), b"rerun:kind": b"data"}
-            out[d.component] = (column.as_arrow_array().type, meta)
+            array = column.as_arrow_array()
+            out[d.component] = (array.type, meta, array)
     return out
 
 
-_TEMPLATES: dict[str, tuple[pa.DataType, dict[bytes, bytes]]] = {}
+_TEMPLATES: dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]] = {}
 
 
 def _rgba(colors) -> pa.Array:
@@ -180,12 +208,14 @@ def _rgba(colors) -> pa.Array:
     return pa.array((c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8) | c[:, 3], pa.uint32())
 
 
-def _strips(strips: Sequence[np.ndarray], type_: pa.DataType) -> pa.Array:
-    """3D line strips (each ``n x 3`` [m]) as the values of a ``LineStrips3D:strips`` row."""
-    points = np.concatenate([np.asarray(st, dtype=np.float32).reshape(-1, 3) for st in strips])
-    offsets = np.concatenate([[0], np.cumsum([len(st) for st in strips])]).astype(np.int32)
-    xyz = pa.FixedSizeListArray.from_arrays(pa.array(points.ravel(), pa.float32()), type=type_.value_type)
-    return pa.ListArray.from_arrays(pa.array(offsets), xyz, type=type_)
+def _vectors(type_: pa.DataType, values) -> pa.Array:
+    """Rows of ``values`` (``n x d``) as fixed-size float32 vectors of Arrow type ``type_``."""
+    return pa.FixedSizeListArray.from_arrays(pa.array(np.asarray(values, dtype=np.float32).ravel()), type=type_)
+
+
+def _instance_type(component: str) -> pa.DataType:
+    """Arrow type of one instance of ``component`` (a column holds a list of them per row)."""
+    return _TEMPLATES[component][0].value_type
 
 
 class _Batch:
@@ -238,7 +268,7 @@ class _Batch:
         Series styles need no row of their own: a plot takes them from the latest row at or
         before each sample, so giving them once at the start styles the whole series.
         """
-        type_, meta = _TEMPLATES[component]
+        type_, meta, _ = _TEMPLATES[component]
         n = len(values)
         if n not in self._first_row_offsets:
             offsets = np.full(self.rows + 1, n, dtype=np.int32)
@@ -251,14 +281,27 @@ class _Batch:
         self._add(entity, pa.ListArray.from_arrays(self._first_row_offsets[n], values, type=type_,
                                                    mask=self._rest_null), meta)
 
+    def column(self, entity: str, component: str, values: pa.Array | None = None) -> None:
+        """``component`` of ``entity`` from its instances ``values``: all of them in the one row of a
+        static batch, else one per row; None gives the template's constant (static batches)."""
+        type_, meta, constant = _TEMPLATES[component]
+        if values is None:
+            self._add(entity, constant, meta)
+            return
+        offsets = [0, len(values)] if self.timeline is None else np.arange(self.rows + 1, dtype=np.int32)
+        self._add(entity, pa.ListArray.from_arrays(pa.array(offsets, pa.int32()), values, type=type_), meta)
+
     def scalars(self, entity: str, values, *, counts: np.ndarray | None = None, names: Sequence[str] | None = None,
-                colors=None, widths: Sequence[float] | None = None, visible: Sequence[bool] | None = None) -> None:
+                colors=None, widths: Sequence[float] | None = None) -> None:
         """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``), or, with
         ``counts``, ``counts[r]`` values in row r taken in order from the flat ``values`` (series that
         have ended are left out of a row: Rerun draws a row's i-th value as series i); with the
-        series' ``SeriesLines`` names, RGB colors, widths [ui points] and visibility if given."""
+        series' ``SeriesLines`` names, RGB colors and widths [ui points] if given.
+
+        Every style column costs about as much to log as the values: give only what the viewer's
+        defaults and the blueprint's view defaults do not."""
         values = np.asarray(values, dtype=float)
-        type_, meta = _TEMPLATES["Scalars:scalars"]
+        type_, meta, _ = _TEMPLATES["Scalars:scalars"]
         if counts is None:
             k = 1 if values.ndim == 1 else values.shape[1]
             offsets = np.arange(0, self.rows * k + 1, k, dtype=np.int32)
@@ -271,29 +314,36 @@ class _Batch:
             self._first_row(entity, "SeriesLines:colors", _rgba(colors))
         if widths is not None:
             self._first_row(entity, "SeriesLines:widths", pa.array(widths, pa.float32()))
-        if visible is not None:
-            self._first_row(entity, "SeriesLines:visible_series", pa.array(visible, pa.bool_()))
 
     def line_strips(self, entity: str, strips: Sequence[np.ndarray], colors, radii: Sequence[float],
                     labels: Sequence[str]) -> None:
-        """``LineStrips3D`` in one row (static batches): strips [m], RGB colors, radii [m], labels."""
-        for component, values in (
-            ("LineStrips3D:strips", _strips(strips, _TEMPLATES["LineStrips3D:strips"][0].value_type)),
-            ("LineStrips3D:colors", _rgba(colors)),
-            ("LineStrips3D:radii", pa.array(radii, pa.float32())),
-            ("LineStrips3D:labels", pa.array(list(labels), pa.utf8())),
-        ):
-            type_, meta = _TEMPLATES[component]
-            self._add(entity, pa.ListArray.from_arrays(pa.array([0, len(values)], pa.int32()), values, type=type_), meta)
-        self.archetype(entity, rr.LineStrips3D, 1, show_labels=[False])
+        """``LineStrips3D`` in one row (static batches): strips [m], RGB colors, radii [m], labels
+        (shown on hover only)."""
+        points = np.concatenate([np.asarray(st, dtype=np.float32).reshape(-1, 3) for st in strips])
+        offsets = np.concatenate([[0], np.cumsum([len(st) for st in strips])]).astype(np.int32)
+        strip = _instance_type("LineStrips3D:strips")
+        self.column(entity, "LineStrips3D:strips",
+                    pa.ListArray.from_arrays(pa.array(offsets), _vectors(strip.value_type, points), type=strip))
+        self.column(entity, "LineStrips3D:colors", _rgba(colors))
+        self.column(entity, "LineStrips3D:radii", pa.array(radii, pa.float32()))
+        self.column(entity, "LineStrips3D:labels", pa.array(list(labels), pa.utf8()))
+        self.column(entity, "LineStrips3D:show_labels")
 
-    def archetype(self, entity: str, archetype, n: int, *, mono: dict | None = None, **fields) -> None:
-        """``n`` instances of ``archetype`` in one row (static batches), built by the SDK:
-        ``fields`` hold ``n`` values each, ``mono`` the single-valued components (``fill_mode``)."""
-        columns = list(archetype.columns(**fields).partition([n]))
-        if mono:
-            columns += list(archetype.columns(**mono).partition([1]))
-        for column in columns:
+    def boxes(self, entity: str, centers, half_sizes, colors, labels: Sequence[str] | None = None) -> None:
+        """Solid ``Boxes3D`` in one row (static batches): centers and half sizes (``n x 3`` [m]),
+        RGB colors, labels (shown on hover only)."""
+        self.column(entity, "Boxes3D:centers", _vectors(_instance_type("Boxes3D:centers"), centers))
+        self.column(entity, "Boxes3D:half_sizes", _vectors(_instance_type("Boxes3D:half_sizes"), half_sizes))
+        self.column(entity, "Boxes3D:colors", _rgba(colors))
+        self.column(entity, "Boxes3D:fill_mode")
+        if labels is not None:
+            self.column(entity, "Boxes3D:labels", pa.array(list(labels), pa.utf8()))
+            self.column(entity, "Boxes3D:show_labels")
+
+    def archetype(self, entity: str, archetype, n: int, **fields) -> None:
+        """``n`` instances of ``archetype`` in one row (static batches), built by the SDK: ``fields``
+        hold ``n`` values each (for the rare components: text documents)."""
+        for column in archetype.columns(**fields).partition([n]):
             self.component(entity, column)
 
     def component(self, entity: str, column: rr.ComponentColumn) -> None:
@@ -323,13 +373,17 @@ def _run_label(k: int, run: EngineFailureRun) -> str:
     return f"#{k} V_ef {s.V_ef:.2f} m/s ({s.V_ef * _KT:.1f} kt)"
 
 
-def _log_shown(batch: _Batch, prefix: str, h: TimeHistory) -> None:
-    """Every signal of the shown run under ``prefix``, with colors, wide lines and series names."""
+def _log_shown(batch: _Batch, prefix: str, h: TimeHistory, limit: float) -> None:
+    """Every signal of the shown run under ``prefix``, with series names; ``deviation_m`` with the
+    +- ``limit`` lines [m] in red after the run's own series."""
     for signal in SIGNALS:
-        names = signal.series(h)
-        k = len(names)
-        colors = signal.colors or [_PALETTE[j % len(_PALETTE)] for j in range(k)]
-        batch.scalars(f"{prefix}/{signal.name}", signal.values(h), names=names, colors=colors, widths=[2.5] * k)
+        values, names = signal.values(h), signal.series(h)
+        colors = signal.colors
+        if signal.name == "deviation_m":
+            values = np.column_stack([values, np.full(len(h.t), limit), np.full(len(h.t), -limit)])
+            names, colors = names + [f"+{limit:g} m limit", f"-{limit:g} m limit"], colors + (_RED, _RED)
+        widths = [_SHOWN_WIDTH] * len(names) if colors else None
+        batch.scalars(f"{prefix}/{signal.name}", values, names=names, colors=colors, widths=widths)
 
 
 def search_samples(h: TimeHistory) -> np.ndarray:
@@ -359,17 +413,16 @@ def run_series_order(runs: Sequence[tuple[int, EngineFailureRun]]) -> list[int]:
 
 
 def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]], grid: np.ndarray,
-              shown_step: int | None, shown_as: str, limit: float) -> None:
-    """Every signal of every run of the search in one entity per signal, k series per run.
+              shown_step: int | None, shown_as: str) -> None:
+    """Every signal of :data:`RUN_SIGNALS` of every run of the search in one entity per signal, k
+    series per run.
 
     The runs' series come in :func:`run_series_order` (longest first), k per run for a
     k-component signal, at the runs' :func:`search_samples`; ``grid`` [s] holds those times of the
     longest run, which every run shares from the cut until it ends. A row holds the runs still
-    going (a prefix of the series). The series names carry the search step and V_ef. The series of
-    the shown run (search step ``shown_step``) start hidden: it is drawn in color from
-    ``<shown_as>/``, which they would cover; so do the components a signal does not draw for every
-    run (:attr:`Signal.run_visible`). ``runs/deviation_m`` starts with the two +- ``limit`` lines
-    [m], in red; its runs are translucent grey.
+    going (a prefix of the series). The series names carry the search step and V_ef, and say which
+    run is shown in color from ``<shown_as>/``. No style is logged: the blueprint draws these in
+    translucent grey under the shown run; elsewhere the viewer gives each run its own color.
     """
     runs = [runs[j] for j in run_series_order(runs)]
     samples = [search_samples(run.history) for _, run in runs]
@@ -382,29 +435,16 @@ def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun
         name: np.concatenate([getattr(run.history, name)[i] for (_, run), i in zip(runs, samples)])
         for name in _HISTORY_ARRAYS})
     rows = np.concatenate([np.arange(n) for n in lengths])
-    cols = np.repeat(np.arange(len(runs)), lengths)
-    active = np.arange(len(grid))[:, None] < lengths[None, :]  # rows x runs, a prefix in each row
-    going = active.sum(axis=1)
+    # the stacked samples reordered row by row, and in each row run by run (the runs still going)
+    by_row = np.argsort(rows, kind="stable")
+    going = np.bincount(rows, minlength=len(grid))
     labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
-    for signal in SIGNALS:
+    for signal in RUN_SIGNALS:
         values = np.asarray(signal.values(stacked), dtype=float).reshape(len(rows), -1)
         k = values.shape[1]
-        matrix = np.zeros((len(grid), len(runs), k))
-        matrix[rows, cols] = values
-        flat, counts = matrix[active].ravel(), going * k
         series = signal.series(runs[0][1].history)
         names = labels if k == 1 else [f"{label} {n}" for label in labels for n in series]
-        shown = signal.run_visible or (True,) * k
-        visible = [step != shown_step and v for step, _ in runs for v in shown]
-        if signal.name == "deviation_m":
-            starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-            flat = np.insert(flat, np.repeat(starts, 2), np.tile([limit, -limit], len(grid)))
-            batch.scalars(f"{prefix}/runs/{signal.name}", flat, counts=counts + 2,
-                          names=[f"+{limit:g} m limit", f"-{limit:g} m limit"] + names,
-                          colors=[_RED, _RED] + [_RUN_GREY] * len(names),
-                          widths=[1.5, 1.5] + [1.0] * len(names), visible=[True, True] + visible)
-        else:
-            batch.scalars(f"{prefix}/runs/{signal.name}", flat, counts=counts, names=names, visible=visible)
+        batch.scalars(f"{prefix}/runs/{signal.name}", values[by_row], counts=going * k, names=names)
 
 
 def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) -> _Batch:
@@ -422,8 +462,7 @@ def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) ->
     for column in rr.TextLog.columns(text=lines, level=levels):
         batch.component(f"{prefix}/search", column)
     batch.scalars(f"{prefix}/search", [[r.summary.V_ef, r.summary.d_max, result.deviation_limit] for r in result.runs],
-                  names=["engine-failure speed V_ef [m/s]", "d_max [m]", "deviation limit [m]"],
-                  colors=[_BLUE, _ORANGE, _RED], widths=[2.0, 2.0, 1.5])
+                  names=["engine-failure speed V_ef [m/s]", "d_max [m]", "deviation limit [m]"])
     return batch
 
 
@@ -510,10 +549,8 @@ def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFai
     x_end = max([float(np.max(h.x)) for h in histories], default=1000.0) + 150.0
     x_start = min([float(np.min(h.x)) for h in histories], default=0.0) - 150.0
     half, limit, z = RUNWAY_WIDTH / 2, result.deviation_limit, -0.02
-    static.archetype(world, rr.ViewCoordinates, 1, xyz=[rr.ViewCoordinates.FRD])
-    static.archetype(world, rr.Boxes3D, 1, centers=[[(x_start + x_end) / 2, 0.0, 0.05]],
-                     half_sizes=[[(x_end - x_start) / 2, half, 0.05]], colors=[(70, 72, 78)],
-                     mono={"fill_mode": [rr.components.FillMode.Solid]})
+    static.column(world, "ViewCoordinates:xyz")  # FRD
+    static.boxes(world, [[(x_start + x_end) / 2, 0.0, 0.05]], [[(x_end - x_start) / 2, half, 0.05]], [(70, 72, 78)])
     strips = [np.array([[x_start, y, z], [x_end, y, z]]) for y in (-half, half, -limit, limit)]
     colors, radii = [(240, 240, 240)] * 2 + [_RED] * 2, [0.3, 0.3, 0.2, 0.2]
     labels = ["runway edge"] * 2 + [f"-{limit:g} m limit", f"+{limit:g} m limit"]
@@ -535,18 +572,18 @@ def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFai
             labels += ["left main gear", "right main gear"]
     static.line_strips(world, strips, colors, radii, labels)
     if airframe is not None and shown is not None and shown.history is not None:
-        static.archetype(f"{world}/airplane/body", rr.Boxes3D, len(airframe.labels), centers=airframe.centers,
-                         half_sizes=airframe.half_sizes, colors=airframe.colors, labels=airframe.labels,
-                         mono={"fill_mode": [rr.components.FillMode.Solid], "show_labels": [False]})
+        static.boxes(f"{world}/airplane/body", airframe.centers, airframe.half_sizes, airframe.colors, airframe.labels)
 
 
 def _log_pose(batch: _Batch, prefix: str, h: TimeHistory) -> None:
     """Pose of the airplane along a run: CG on the ground, heading psi about the down axis."""
     half_psi = 0.5 * h.psi
     zero = np.zeros_like(h.psi)
-    for column in rr.Transform3D.columns(translation=np.column_stack([h.x, h.y, zero]),
-                                         quaternion=np.column_stack([zero, zero, np.sin(half_psi), np.cos(half_psi)])):
-        batch.component(f"{prefix}/world/airplane", column)
+    batch.column(f"{prefix}/world/airplane", "Transform3D:translation",
+                 _vectors(_instance_type("Transform3D:translation"), np.column_stack([h.x, h.y, zero])))
+    batch.column(f"{prefix}/world/airplane", "Transform3D:quaternion",
+                 _vectors(_instance_type("Transform3D:quaternion"),
+                          np.column_stack([zero, zero, np.sin(half_psi), np.cos(half_psi)])))
 
 
 def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | None) -> str:
@@ -605,11 +642,11 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
     if times:
         grid = max(times, key=len)  # the runs share the grid of the longest one
         batch = _Batch(SIM_TIME, duration=grid)
-        _log_runs(batch, prefix, runs, grid, shown_step, shown_as, result.deviation_limit)
+        _log_runs(batch, prefix, runs, grid, shown_step, shown_as)
         batch.send(rec)
     if shown is not None:
         batch = _Batch(SIM_TIME, duration=shown.history.t)
-        _log_shown(batch, f"{prefix}/{shown_as}", shown.history)
+        _log_shown(batch, f"{prefix}/{shown_as}", shown.history, result.deviation_limit)
         _log_pose(batch, prefix, shown.history)
         batch.send(rec)
     if result.runs:
@@ -677,7 +714,11 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
 
 def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]], *,
                aircraft: Aircraft | None = None) -> Path:
-    """Write the results of a batch of test points to one ``.rrd`` file, without a viewer.
+    """Write the V_MCG points of a batch to one ``.rrd`` file, without a viewer.
+
+    A worker writes each of its batches to a part of its own with this; :func:`merge_parts` then
+    joins the parts into the run's recording. V_MCA points are not written here: a sweep over
+    weight spans batches, and :func:`merge_parts` logs it whole from the point records.
 
     Parameters
     ----------
@@ -689,8 +730,8 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
         ``(record, result)`` per point: ``record`` is the point's plain-data record (``point_id``,
         ``kind``, ``label``, ``conditions`` with SI values and the unit in the key, as in
         ``points/<id>.json``); ``result`` a :class:`~flighttest.results.VmcgResult` (runs with their
-        histories where kept) or a :class:`~flighttest.results.VmcaResult`, or None for a point that
-        failed (only its summary is written).
+        histories where kept), a :class:`~flighttest.results.VmcaResult` (skipped), or None for a
+        point that failed (only its summary is written).
     aircraft : flighttest.aircraft.Aircraft, optional
         The campaign's aircraft. Its geometry draws the airplane body and the main-gear tracks in
         the 3D view; without it the view shows the runway and the CG paths only.
@@ -704,13 +745,10 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
     path.parent.mkdir(parents=True, exist_ok=True)
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
     rec.save(path)
-    vmca_groups: dict[str, list] = {}
     try:
         for record, result in items:
             if isinstance(result, VmcgResult):
                 _log_vmcg(rec, record, result, aircraft)
-            elif isinstance(result, VmcaResult):
-                vmca_groups.setdefault(_vmca_group(record)[0], []).append((record, result))
             elif result is None:
                 text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
                         f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
@@ -718,35 +756,32 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
                 static.archetype(f"{point_path(record['point_id'])}/summary", rr.TextDocument, 1, text=[text],
                                  media_type=[rr.MediaType.MARKDOWN])
                 static.send(rec)
-            else:
+            elif not isinstance(result, VmcaResult):
                 raise TypeError(f"point {record['point_id']}: cannot log a {type(result).__name__}")
-        for group in sorted(vmca_groups):
-            _log_vmca(rec, vmca_groups[group])
     finally:
         rec.flush()
         rec.disconnect()
     return path
 
 
-def _open_part(path: Path, run_id: str) -> tuple[RrdReader, list[str]]:
-    """Reader of one ``.rrd`` and the entity paths of its recording, checking it belongs to run ``run_id``."""
-    reader = RrdReader(path)
-    recordings = reader.recordings()
-    if len(recordings) != 1 or recordings[0].application_id != APPLICATION_ID or recordings[0].recording_id != run_id:
-        found = [(r.application_id, r.recording_id) for r in recordings]
-        raise ValueError(f"{path}: expected one recording ({APPLICATION_ID!r}, {run_id!r}), found {found}")
-    return reader, reader.store().schema().entity_paths()
+def _point_of(entity_path: str) -> str | None:
+    """Escaped id of the point an entity path belongs to (``/points/<id>/...``), else None."""
+    m = _POINT.match(entity_path)
+    return m.group(1) if m else None
 
 
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
-    """Merge ``OUT/rerun/part-*.rrd`` into ``OUT/timehistories.rrd`` with the default blueprint.
+    """Join the run's parts into ``OUT/timehistories.rrd``, with its V_MCA sweeps and blueprint.
 
-    The blueprint names each point's tab by its label, read from the point records
-    ``OUT/points/<point_id>.json`` (the point id where there is no record).
+    The point records ``OUT/points/<point_id>.json`` say what goes in: each record names the part
+    that holds its point's log (``rerun_part``), so a point computed again on ``--resume`` is taken
+    from its new part only, and a part no record names is left out. V_MCA points are logged here
+    from their records, one sweep over weight per set of other conditions. The blueprint names
+    each point's tab by its label.
 
     Parts are read in sorted file-name order, so the same parts always give the same file. The
     merged file is written next to its final name and moved into place, so a reader never sees a
-    half-written file. With no parts the recording holds only a note saying so (``/summary``).
+    half-written file. With nothing to log the recording holds only a note saying so (``/summary``).
 
     Parameters
     ----------
@@ -766,21 +801,42 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
         If a part holds another recording than ``(flighttest, run_id)``.
     """
     out_dir = Path(out_dir)
-    parts = sorted((out_dir / "rerun").glob("part-*.rrd"))
-    opened = [_open_part(part, run_id) for part in parts]
-    entity_paths = sorted({p for _, paths in opened for p in paths})
-    labels = {}
-    for record_file in sorted((out_dir / "points").glob("*.json")):
-        record = json.loads(record_file.read_text())
-        labels[point_path(record["point_id"])] = record.get("label") or record["point_id"]
+    records = [json.loads(f.read_text()) for f in sorted((out_dir / "points").glob("*.json"))]
+    members: dict[str, set[str]] = {}  # part file name -> escaped ids of the points it gives
+    for record in records:
+        if record.get("rerun_part"):
+            members.setdefault(record["rerun_part"], set()).add(rr.escape_entity_path_part(record["point_id"]))
+    parts = []
+    for name in sorted(members):
+        reader = RrdReader(out_dir / "rerun" / name)
+        recordings = reader.recordings()
+        if [(r.application_id, r.recording_id) for r in recordings] != [(APPLICATION_ID, run_id)]:
+            found = [(r.application_id, r.recording_id) for r in recordings]
+            raise ValueError(f"{out_dir / 'rerun' / name}: expected one recording ({APPLICATION_ID!r}, {run_id!r}), "
+                             f"found {found}")
+        paths = reader.store().schema().entity_paths()
+        parts.append((reader, members[name], [p for p in paths if _point_of(p) in members[name]],
+                      {_point_of(p) for p in paths} <= members[name]))
+    vmca = [(record, VmcaResult(**record["vmca"])) for record in records if record.get("vmca")]
+    groups: dict[str, list] = {}
+    for record, result in vmca:
+        groups.setdefault(_vmca_group(record)[0], []).append((record, result))
+    entity_paths = {p for _, _, paths, _ in parts for p in paths}
+    entity_paths |= {f"{group}/speeds_mps" for group in groups}
+    labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
     final = out_dir / "timehistories.rrd"
     tmp = final.with_name(final.name + ".tmp")
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
     rec.save(tmp, default_blueprint=default_blueprint(entity_paths, labels))
     try:
-        for reader, _ in opened:
-            rec.send_chunks(reader.stream())
-        if not parts:
+        for reader, points, _, whole in parts:
+            if whole:
+                rec.send_chunks(reader.stream())
+            else:  # some of its points were computed again into a newer part
+                rec.send_chunks(chunk for chunk in reader.stream() if _point_of(chunk.entity_path) in points)
+        for group in sorted(groups):
+            _log_vmca(rec, groups[group])
+        if not entity_paths:
             empty = _Batch()
             empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])
             empty.send(rec)
@@ -806,18 +862,20 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     def contents(*entities: str) -> list[str]:
         return [f"+ {e}" for e in entities if e in paths]
 
-    grey = [rr.SeriesLines(colors=[(*_GREY, 110)], widths=[1.0])]  # translucent: the shown run shows through
+    # runs/ carries no style: its runs are drawn translucent grey, under the shown run's colors
+    grey = [rr.SeriesLines(colors=[(*_GREY, 110)], widths=[1.0])]
+    wide = [rr.SeriesLines(widths=[_SHOWN_WIDTH])]
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
                            contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
-        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=grey,
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide,
                            contents=contents(f"{source}/heading_deg")),
-        rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: every run)", defaults=grey,
+        rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
-                           contents=contents(f"{prefix}/runs/controls_deg", f"{source}/controls_deg")),
-        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, contents=contents(f"{source}/thrust_kN")),
+                           contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, contents=contents(f"{source}/thrust_kN")),
     )
     left = rrb.Vertical(
         rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",

@@ -9,7 +9,8 @@ Execution and physics are separate objects. :func:`run_campaign` receives
 
 Workers write each point to the run directory the moment it is finished (history first, then the
 record, both atomically; see :mod:`flighttest.store`), so killing a run loses at most the points
-being computed. With a remote Dask scheduler the output folder must therefore be on a filesystem
+being computed (with the Rerun log on, the batches being computed: a batch's records follow its
+log part). With a remote Dask scheduler the output folder must therefore be on a filesystem
 the workers see. A point whose physics raises is stored with ``status: error`` and its message;
 the other points go on.
 
@@ -30,6 +31,7 @@ import shutil
 import sys
 import time
 import uuid
+from concurrent.futures import Future, ProcessPoolExecutor
 from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,6 +41,7 @@ from . import __version__
 from .aircraft import Aircraft
 from .campaign import Campaign, TestPoint
 from .evaluate import Evaluation, evaluate_point
+from .results import VmcaResult
 from .store import RunDirectory
 
 __all__ = [
@@ -116,8 +119,6 @@ class LocalExecutor:
         self._env = None
 
     def __enter__(self):
-        from concurrent.futures import ProcessPoolExecutor
-
         self._env = _single_threaded_children()
         self._env.__enter__()
         # spawn: a clean interpreter per worker, the same on every platform, safe with threads
@@ -215,8 +216,15 @@ def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: 
 
 
 def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluator, out_dir: str,
-              rerun_id: str | None = None) -> list[dict]:
+              rerun_log: tuple[str, str] | None = None) -> list[dict]:
     """Evaluate ``points`` one after the other, storing each as soon as it is done.
+
+    Parameters
+    ----------
+    rerun_log : (str, str), optional
+        ``(run id, part file name)``: log the batch to Rerun in ``OUT/rerun/<part>``. The batch's
+        points are then stored together once their part is written, so that a stored point always
+        has its log (one file per batch: a file per point costs more than the logging itself).
 
     Returns
     -------
@@ -224,7 +232,7 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
         Per point: ``record`` (as stored, without history) and ``seconds`` (evaluation time [s]).
     """
     run = RunDirectory(out_dir)
-    done = []
+    done, evaluations = [], []
     for point in points:
         start = time.perf_counter()
         try:
@@ -233,21 +241,27 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
         except Exception as exc:  # a numerical failure of one point must not stop the others
             evaluation, record = None, point_record(point, error=f"{type(exc).__name__}: {exc}")
         seconds = time.perf_counter() - start
-        if rerun_id is not None:
-            _log_rerun(run, rerun_id, record, evaluation.result if evaluation else None, aircraft)
-        run.write_point(record, evaluation.history_frame() if evaluation else None)
+        if rerun_log is None:
+            run.write_point(record, evaluation.history_frame() if evaluation else None)
+        else:
+            evaluations.append(evaluation)
         done.append({"record": record, "seconds": seconds})
+    if rerun_log is not None:
+        from .rerunlog import log_points
+
+        # V_MCA points are logged by the merge from their records (a sweep spans batches)
+        logged = [(item["record"], evaluation.result if evaluation else None) for item, evaluation in zip(done, evaluations)
+                  if not (evaluation and isinstance(evaluation.result, VmcaResult))]
+        if logged:
+            part = run.rerun / rerun_log[1]
+            tmp = part.with_name(f".{part.stem}.tmp.rrd")
+            for record, _ in logged:
+                record["rerun_part"] = part.name
+            log_points(tmp, rerun_log[0], logged, aircraft=aircraft)
+            os.replace(tmp, part)
+        for item, evaluation in zip(done, evaluations):
+            run.write_point(item["record"], evaluation.history_frame() if evaluation else None)
     return done
-
-
-def _log_rerun(run: RunDirectory, rerun_id: str, record: dict, result, aircraft: Aircraft) -> None:
-    """The point's Rerun part, written before its record so that a stored point has its log."""
-    from .rerunlog import log_points
-
-    part = run.rerun_part(record["point_id"])
-    tmp = part.with_name(f".{part.stem}.tmp.rrd")
-    log_points(tmp, rerun_id, [(record, result)], aircraft=aircraft)
-    os.replace(tmp, part)
 
 
 def _stored_or_failed(run: RunDirectory, point: TestPoint, exc: BaseException) -> dict:
@@ -352,6 +366,9 @@ class RunOutcome:
     computed: list[str]  #: ids computed in this run
     reused: list[str]  #: ids taken from an earlier run (``resume``)
     timings: dict[str, float] = field(default_factory=dict)  #: evaluation time per computed point [s]
+    #: The merge of the Rerun log when it runs in the background: ``.result()`` is the merged file's
+    #: path once it is written (or raises what the merge raised); None when merged already or not logged.
+    rerun_merge: Future | None = None
 
     @property
     def failed(self) -> list[str]:
@@ -375,8 +392,8 @@ def _now() -> str:
 
 def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | None = None, *,
                  evaluate: Evaluator = evaluate_point, resume: bool = False, force: bool = False,
-                 rerun: bool = False, batch_size: int | None = None, command: Sequence[str] | None = None,
-                 progress_stream=None) -> RunOutcome:
+                 rerun: bool = False, merge_in_background: bool = False, batch_size: int | None = None,
+                 command: Sequence[str] | None = None, progress_stream=None) -> RunOutcome:
     """Run every point of ``campaign`` into the run directory ``out_dir``.
 
     Parameters
@@ -395,6 +412,9 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
         Replace an existing run directory.
     rerun : bool
         Log every point to Rerun in the workers and merge the parts into ``timehistories.rrd``.
+    merge_in_background : bool
+        Merge in a child process and return at once (:attr:`RunOutcome.rerun_merge`), so that the
+        merge overlaps what the caller does next (the report). Not a thread: the merge holds the GIL.
     batch_size : int, optional
         Points per task; default from :func:`make_batches`.
     command : sequence of str, optional
@@ -452,7 +472,10 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
 
         if rerun and evaluate is evaluate_point:  # the Rerun log shows every run of each search
             evaluate = functools.partial(evaluate_point, keep_histories=True)
-        tasks = [(campaign.aircraft, batch, evaluate, str(run.path), run_id if rerun else None) for batch in batches]
+        # part names unique over the run's sessions (a resumed run keeps the parts of the earlier ones)
+        tasks = [(campaign.aircraft, batch, evaluate, str(run.path),
+                  (run_id, f"part-{len(manifest['runs']):03d}-{i:05d}.rrd") if rerun else None)
+                 for i, batch in enumerate(batches)]
         with make_progress(len(todo), progress_stream) as progress:
             for i, done, exc in executor.map_unordered(run_batch, tasks) if tasks else ():
                 if exc is not None:  # the worker itself failed (killed, out of memory, ...)
@@ -463,13 +486,19 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                 progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
     ordered = [records[p.point_id] for p in sorted(campaign.points, key=lambda p: p.point_id)]
     run.write_results(ordered)
+    merging = None
     if rerun:
         from .rerunlog import merge_parts
 
-        merge_parts(run.path, run_id)
+        if merge_in_background:
+            pool = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
+            merging = pool.submit(merge_parts, str(run.path), run_id)
+            pool.shutdown(wait=False)  # the pool ends with its one task
+        else:
+            merge_parts(run.path, run_id)
 
     entry.update(finished=_now(), wall_s=time.perf_counter() - wall, computed=sorted(timings),
                  failed=sorted(r["point_id"] for r in ordered if r["status"] == "error"),
                  timings_s=dict(sorted(timings.items())))
     run.write_manifest(manifest)
-    return RunOutcome(run, ordered, sorted(timings), sorted(reused), timings)
+    return RunOutcome(run, ordered, sorted(timings), sorted(reused), timings, merging)

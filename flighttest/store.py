@@ -5,7 +5,7 @@ Layout (``docs/contracts.md``)::
     OUT/
       points/<point_id>.json        one record per finished point, written atomically
       histories/<point_id>.parquet  governing engine-failure run of each vmcg point
-      rerun/part-<point_id>.rrd     Rerun log of each point, merged into timehistories.rrd
+      rerun/part-<session>-<batch>.rrd  Rerun log of each batch, merged into timehistories.rrd
       results.csv, results.parquet  one row per point, sorted by point_id, deterministic
       manifest.json                 command line, hashes, versions, timings
       campaign.yaml, aircraft.yaml  copies of the inputs as run
@@ -165,9 +165,6 @@ class RunDirectory:
 
     def history_path(self, point_id: str) -> Path:
         return self.histories / f"{point_id}.parquet"
-
-    def rerun_part(self, point_id: str) -> Path:
-        return self.rerun / f"part-{point_id}.rrd"
 
     def write_point(self, record: dict, history: pd.DataFrame | None = None) -> None:
         """Store one finished point: its history (if any) first, then its record."""

@@ -172,3 +172,32 @@ def campaign_items() -> list[tuple[dict, object]]:
             pid = f"p1{i}{int(altitude / 1000)}"
             items.append((vmca_record(pid, mass, altitude=altitude), vmca_result(mass)))
     return items
+
+
+def store_records(out, items, part: str) -> None:
+    """Point records of ``items`` in ``out/points/``, naming the Rerun part that holds their log, as
+    the runner stores them (V_MCA records name no part: they carry their result, from which the
+    merge logs the sweeps)."""
+    import json
+    from pathlib import Path
+
+    points = Path(out) / "points"
+    points.mkdir(parents=True, exist_ok=True)
+    for record, result in items:
+        vmca = isinstance(result, VmcaResult)
+        stored = {**record, "rerun_part": None if vmca else part, "vmca": result.to_dict() if vmca else None}
+        (points / f"{record['point_id']}.json").write_text(json.dumps(stored))
+
+
+def write_run(out, items, *, run_id: str = "run-1", parts: int = 1, aircraft: Aircraft | None = None):
+    """Log ``items`` split over ``parts`` part files with their records, as workers would; merge them."""
+    from pathlib import Path
+
+    from flighttest import rerunlog
+
+    for k in range(parts):
+        name = f"part-{k:03d}.rrd"
+        rerunlog.log_points(Path(out) / "rerun" / name, run_id, items[k::parts],
+                            aircraft=aircraft if aircraft is not None else globals()["aircraft"]())
+        store_records(out, items[k::parts], name)
+    return rerunlog.merge_parts(out, run_id)

@@ -66,18 +66,23 @@ def run(args) -> int:
         executor = LocalExecutor(args.jobs)
     try:
         outcome = run_campaign(campaign, args.output, executor, resume=args.resume, force=args.force,
-                               rerun=not args.no_rerun, batch_size=args.batch_size,
+                               rerun=not args.no_rerun, merge_in_background=True, batch_size=args.batch_size,
                                command=["flighttest", *args.argv])
     except OSError as exc:  # e.g. a Dask scheduler that cannot be reached, an unwritable folder
         raise CommandError(f"{type(exc).__name__}: {exc}") from None
 
-    render_report(outcome.run.path, pdf=not args.no_pdf)
+    try:
+        render_report(outcome.run.path, pdf=not args.no_pdf)  # while the Rerun log merges
+    finally:
+        rerun_log = outcome.rerun_merge.result() if outcome.rerun_merge is not None else None
 
     n, failed = len(outcome.records), outcome.failed
     not_demonstrable = sum(r["status"] == "not_demonstrable" for r in outcome.records)
     print(f"{n} points: {len(outcome.computed)} computed, {len(outcome.reused)} reused; "
           f"{n - len(failed) - not_demonstrable} ok, {not_demonstrable} not demonstrable, {len(failed)} failed")
     print(f"results: {outcome.run.path / 'results.csv'}")
+    if rerun_log is not None:
+        print(f"time histories: {rerun_log} (flighttest view {outcome.run.path})")
     for point_id in failed[:10]:
         record = next(r for r in outcome.records if r["point_id"] == point_id)
         print(f"failed: {point_id} ({record['label']}): {record['error']}", file=sys.stderr)

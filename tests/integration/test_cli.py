@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import json
 import re
 from pathlib import Path
 
@@ -107,7 +108,8 @@ def test_run_huang_table1(tmp_path, capsys):
     assert {"manifest.json", "campaign.yaml", "aircraft.yaml", "results.parquet", "timehistories.rrd",
             "report.html"} <= {p.name for p in out.iterdir()}
     assert "report.pdf" not in {p.name for p in out.iterdir()}
-    assert sorted(p.name for p in (out / "rerun").iterdir()) == [f"part-{i}.rrd" for i in results["point_id"]]
+    parts = {json.loads((out / "points" / f"{i}.json").read_text())["rerun_part"] for i in results["point_id"]}
+    assert sorted(p.name for p in (out / "rerun").iterdir()) == sorted(parts), "a part per batch, each named"
     # the folder is not overwritten without a flag
     capsys.readouterr()
     assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--no-pdf", "--no-rerun"]) == 2

@@ -24,10 +24,7 @@ import rerun_fixtures as fx
 @pytest.fixture
 def out(tmp_path):
     """A run directory with a small Rerun log."""
-    from flighttest import rerunlog
-
-    rerunlog.log_points(tmp_path / "rerun" / "part-0.rrd", "run", fx.campaign_items()[:2], aircraft=fx.aircraft())
-    rerunlog.merge_parts(tmp_path, "run")
+    fx.write_run(tmp_path, fx.campaign_items()[:2], run_id="run")
     return tmp_path
 
 

@@ -16,19 +16,14 @@ import pytest
 from rerun.chunk import RrdReader
 
 from flighttest import rerunlog
-from flighttest.rerunlog import SIGNALS, point_path, run_series_order, search_samples
+from flighttest.rerunlog import RUN_SIGNALS, SIGNALS, point_path, run_series_order, search_samples
 
 import rerun_fixtures as fx
 
 RERUN = str(Path(sys.executable).parent / "rerun")
 
 
-def write_run(out: Path, items, *, run_id: str = "run-1", parts: int = 1, aircraft=None) -> Path:
-    """Log ``items`` split over ``parts`` part files, as workers would, and merge them."""
-    for k in range(parts):
-        rerunlog.log_points(out / "rerun" / f"part-{k:03d}.rrd", run_id, items[k::parts],
-                            aircraft=fx.aircraft() if aircraft is None else aircraft)
-    return rerunlog.merge_parts(out, run_id)
+write_run = fx.write_run
 
 
 class Recording:
@@ -105,8 +100,9 @@ def test_governing_run_equals_its_time_history(campaign, recording):
         for signal in SIGNALS:
             t, values = recording.scalars(f"{point_path(record['point_id'])}/governing/{signal.name}")
             np.testing.assert_allclose(t, h.t, rtol=0, atol=1e-9)  # sim_time is stored in ns
-            expected = signal.values(h)
-            np.testing.assert_array_equal(values.reshape(expected.shape), expected, err_msg=signal.name)
+            expected = signal.values(h).reshape(len(h.t), -1)
+            # deviation_m ends with the two limit lines
+            np.testing.assert_array_equal(values[:, :expected.shape[1]], expected, err_msg=signal.name)
 
 
 def test_signal_units(campaign, recording):
@@ -129,12 +125,11 @@ def test_every_run_of_every_search_has_every_signal(campaign, recording):
     for record, result in vmcg_items(campaign[1]):
         prefix = point_path(record["point_id"])
         order = run_series_order(list(enumerate(result.runs)))
-        for signal in SIGNALS:
+        for signal in RUN_SIGNALS:
             entity = f"{prefix}/runs/{signal.name}"
             t, matrix = recording.scalars(entity)
             k = signal.values(result.runs[0].history).reshape(len(result.runs[0].history.t), -1).shape[1]
-            limits = 2 if signal.name == "deviation_m" else 0  # the +- limit lines start runs/deviation_m
-            assert matrix.shape == (len(t), k * len(result.runs) + limits), signal.name
+            assert matrix.shape == (len(t), k * len(result.runs)), signal.name
             going = [0] * len(t)
             for column, j in enumerate(order):  # series in run_series_order, k per run
                 h = result.runs[j].history
@@ -143,42 +138,58 @@ def test_every_run_of_every_search_has_every_signal(campaign, recording):
                 rows = np.searchsorted(np.round(t * 1e9), np.round(h.t[i] * 1e9))  # sim_time is stored in ns
                 np.testing.assert_allclose(t[rows], h.t[i], atol=1e-9)
                 np.testing.assert_array_equal(rows, np.arange(len(i)), err_msg="runs share the grid from the cut")
-                cols = slice(limits + column * k, limits + (column + 1) * k)
-                np.testing.assert_array_equal(matrix[rows, cols], signal.values(h).reshape(len(h.t), k)[i],
-                                              err_msg=signal.name)
+                np.testing.assert_array_equal(matrix[rows, column * k:(column + 1) * k],
+                                              signal.values(h).reshape(len(h.t), k)[i], err_msg=signal.name)
                 for r in rows:
                     going[r] += k
             # a row holds the runs still going, nothing for those that have ended (no NaN)
-            assert recording.row_lengths(entity) == [limits + g for g in going]
-            assert not np.isnan(matrix[np.arange(len(t)), np.array([limits + g - 1 for g in going])]).any()
+            assert recording.row_lengths(entity) == going
+            assert not np.isnan(matrix[np.arange(len(t)), np.array(going) - 1]).any()
 
 
-def test_run_series_are_named_by_step_and_speed(campaign, recording):
+def test_every_run_has_the_signals_the_issue_lists():
+    """Deviation, distance, speed, heading, track, path sideslip, yaw rate, rudder, aileron, each
+    engine's thrust, the three wheel loads and tire side forces, for every run."""
+    h = fx.history(50.0, 9.0)
+    logged = {f"{s.name}/{n}" for s in RUN_SIGNALS for n in s.series(h)}
+    assert logged == {
+        "deviation_m/CG deviation y", "distance_m/distance along the runway x", "speed_mps/CAS",
+        "speed_mps/ground speed V_k", "heading_deg/heading psi", "heading_deg/track chi",
+        "heading_deg/path sideslip beta_k", "yaw_rate_degps/yaw rate r", "rudder_deg/rudder delta_r",
+        "aileron_deg/aileron delta_a", *(f"thrust_kN/{e}" for e in fx.ENGINES),
+        *(f"gear_forces_kN/{kind} {gear}" for kind in ("wheel load", "tire side force")
+          for gear in ("main left", "main right", "nose")),
+    }
+
+
+def test_run_series_are_named_by_step_and_speed_and_carry_no_style(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
     prefix = point_path(record["point_id"])
     runs = [(k, result.runs[k]) for k in run_series_order(list(enumerate(result.runs)))]
     labels = [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
               + (" (shown: see governing/)" if r is result.governing else "") for k, r in runs]
     _, names = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:names")
-    assert names[0] == ["+9 m limit", "-9 m limit"] + [
-        f"{label} {n}" for label in labels for n in ("CG deviation y", "outer main gear (failed side)")]
-    assert all(n is None for n in names[1:]), "the style is given once, in the first row"
-    _, names = recording.column(f"{prefix}/runs/yaw_rate_degps", "SeriesLines:names")
     assert names[0] == labels
-    _, visible = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:visible_series")
-    assert visible[0] == [True, True] + [r is not result.governing and cg for _, r in runs for cg in (True, False)], \
-        "the governing run is drawn from governing/; the main-gear tracks of the runs start hidden"
-    _, visible = recording.column(f"{prefix}/runs/controls_deg", "SeriesLines:visible_series")
-    assert visible[0] == [r is not result.governing and rudder for _, r in runs for rudder in (True, False)]
-    _, colors = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:colors")
-    assert colors[0] == [0xDC322FFF] * 2 + [0x96969600 | 110] * 2 * len(result.runs), "red limits, translucent grey runs"
+    assert all(n is None for n in names[1:]), "the names are given once, in the first row"
+    _, names = recording.column(f"{prefix}/runs/speed_mps", "SeriesLines:names")
+    assert names[0] == [f"{label} {n}" for label in labels for n in ("CAS", "ground speed V_k")]
+    for signal in RUN_SIGNALS:  # a style column costs as much as the values: the blueprint styles runs/
+        columns = {name for chunk in recording.chunks[f"{prefix}/runs/{signal.name}"]
+                   for name in chunk.to_record_batch().schema.names}
+        assert {c for c in columns if ":" in c} == {"Scalars:scalars", "SeriesLines:names"}, columns
 
 
-def test_deviation_limits(campaign, recording):
+def test_shown_run_is_styled_with_the_limit_lines(campaign, recording):
     record, result = vmcg_items(campaign[1])[0]
-    t, matrix = recording.scalars(f"{point_path(record['point_id'])}/runs/deviation_m")
-    np.testing.assert_array_equal(matrix[:, :2], np.tile([9.0, -9.0], (len(t), 1)))
-    assert t[0] == 0.0 and max(r.history.t[-1] for r in result.runs) - t[-1] <= 0.1 + 1e-9
+    h, prefix = result.governing.history, point_path(record["point_id"])
+    t, matrix = recording.scalars(f"{prefix}/governing/deviation_m")
+    np.testing.assert_array_equal(matrix[:, 2:], np.tile([9.0, -9.0], (len(h.t), 1)))
+    _, names = recording.column(f"{prefix}/governing/deviation_m", "SeriesLines:names")
+    assert names[0] == ["CG deviation y", "outer main gear (failed side)", "+9 m limit", "-9 m limit"]
+    _, colors = recording.column(f"{prefix}/governing/deviation_m", "SeriesLines:colors")
+    assert colors[0][2:] == [0xDC322FFF] * 2, "red limits"
+    _, colors = recording.column(f"{prefix}/governing/controls_deg", "SeriesLines:colors")
+    assert len(colors[0]) == 2, "rudder and aileron in color over the grey rudders of the runs"
 
 
 def test_search_log(campaign, recording):
@@ -245,7 +256,7 @@ def test_not_demonstrable_point(campaign, recording):
     result = campaign[1][2][1]
     assert not any(path.startswith(f"{prefix}/governing") for path in recording.chunks)
     _, matrix = recording.scalars(f"{prefix}/runs/deviation_m")
-    assert matrix.shape[1] == 3 * 2 + 2
+    assert matrix.shape[1] == 3
     # no run came back parallel: the last one tried is shown
     _, closest = recording.scalars(f"{prefix}/closest/deviation_m")
     np.testing.assert_array_equal(closest[:, 0], result.runs[-1].history.y)
@@ -337,7 +348,8 @@ def test_two_writes_compare_equal(tmp_path, parts):
 
 
 def test_parts_merge_into_the_same_sweeps(tmp_path, recording):
-    """A V_MCA sweep spread over parts (one point per part, as the runner writes) reads back whole."""
+    """A V_MCA sweep spread over parts (one point per part) reads back whole: the merge logs it
+    from the records, once."""
     items = fx.campaign_items()
     merged = Recording(write_run(tmp_path, items, parts=len(items)))
     for group in {p for p in recording.chunks if p.startswith("/vmca/")}:
@@ -345,11 +357,34 @@ def test_parts_merge_into_the_same_sweeps(tmp_path, recording):
             if group.endswith(entity):
                 np.testing.assert_array_equal(merged.scalars(group, "weight_kg")[1],
                                               recording.scalars(group, "weight_kg")[1])
+    assert not RrdReader(tmp_path / "rerun" / "part-003.rrd").recordings(), "V_MCA points are not in the parts"
+
+
+def test_merge_takes_each_point_from_the_part_its_record_names(tmp_path):
+    """After --resume a point computed again is in an old part and a new one: only the new counts;
+    the old part's other points stay; a part no record names is left out."""
+    items = fx.campaign_items()[:3]
+    rerunlog.log_points(tmp_path / "rerun" / "part-000-00000.rrd", "run-1", items, aircraft=fx.aircraft())
+    fx.store_records(tmp_path, items, "part-000-00000.rrd")
+    again = (items[0][0], fx.vmcg_result(keep_histories=False))  # the same point, computed again
+    again = (again[0], dataclasses.replace(again[1], governing=fx.run(52.5, 3.0, "recovered")))
+    rerunlog.log_points(tmp_path / "rerun" / "part-001-00000.rrd", "run-1", [again], aircraft=fx.aircraft())
+    fx.store_records(tmp_path, [again], "part-001-00000.rrd")
+    rerunlog.log_points(tmp_path / "rerun" / "part-001-00001.rrd", "run-1", [(fx.vmcg_record("p9"), fx.vmcg_result())])
+    merged = Recording(rerunlog.merge_parts(tmp_path, "run-1"))
+    _, deviation = merged.scalars("/points/p001/governing/deviation_m")
+    np.testing.assert_array_equal(deviation[:, 0], again[1].governing.history.y)
+    assert "/points/p001/runs/deviation_m" not in merged.chunks, "the old part's runs of p001 are left out"
+    assert "/points/p002/runs/deviation_m" in merged.chunks and "/points/p003/closest/deviation_m" in merged.chunks
+    assert not any(p.startswith("/points/p9/") for p in merged.chunks), "no record names its part"
 
 
 def test_merge_rejects_a_part_of_another_run(tmp_path):
-    rerunlog.log_points(tmp_path / "rerun" / "part-a.rrd", "run-1", fx.campaign_items()[:1])
-    rerunlog.log_points(tmp_path / "rerun" / "part-b.rrd", "run-2", fx.campaign_items()[:1])
+    items = fx.campaign_items()
+    rerunlog.log_points(tmp_path / "rerun" / "part-a.rrd", "run-1", items[:1])
+    rerunlog.log_points(tmp_path / "rerun" / "part-b.rrd", "run-2", items[1:2])
+    fx.store_records(tmp_path, items[:1], "part-a.rrd")
+    fx.store_records(tmp_path, items[1:2], "part-b.rrd")
     with pytest.raises(ValueError, match="part-b.rrd: expected one recording"):
         rerunlog.merge_parts(tmp_path, "run-1")
     assert not (tmp_path / "timehistories.rrd").exists()
@@ -379,8 +414,7 @@ def real(tmp_path_factory):
     record = {"point_id": "real", "kind": "vmcg", "status": result.status, "label": "t_pd 1.5 s",
               "conditions": {"weight_kg": 54000.0, "cg_mac_percent": 25.0, "t_pd_s": 1.5}}
     out = tmp_path_factory.mktemp("real")
-    rerunlog.log_points(out / "rerun" / "part-real.rrd", "real", [(record, result)], aircraft=aircraft)
-    return Recording(rerunlog.merge_parts(out, "real")), result
+    return Recording(fx.write_run(out, [(record, result)], run_id="real", aircraft=aircraft)), result
 
 
 def test_real_search_reads_back_equal(real):
@@ -390,9 +424,10 @@ def test_real_search_reads_back_equal(real):
     for signal in SIGNALS:
         t, values = recording.scalars(f"/points/real/governing/{signal.name}")
         np.testing.assert_allclose(t, h.t, rtol=0, atol=1e-9)
-        np.testing.assert_array_equal(values.reshape(signal.values(h).shape), signal.values(h), err_msg=signal.name)
+        expected = signal.values(h).reshape(len(h.t), -1)
+        np.testing.assert_array_equal(values[:, :expected.shape[1]], expected, err_msg=signal.name)
     _, matrix = recording.scalars("/points/real/runs/deviation_m")
-    assert matrix.shape[1] == 2 * len(result.runs) + 2
+    assert matrix.shape[1] == len(result.runs)
 
 
 def test_real_main_gear_track_matches_the_physics(real):
