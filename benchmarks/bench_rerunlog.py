@@ -65,7 +65,7 @@ def measure(aircraft, points, keep_histories: bool) -> None:
             conditions = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, altitude=altitude)
             record = {"point_id": f"p{i:04d}", "kind": "vmcg", "label": f"{mass / 1e3:g} t {cg:.0%} {t_pd:g} s",
                       "conditions": {"weight_kg": mass, "cg_mac_percent": 100 * cg, "t_pd_s": t_pd,
-                                     "altitude_m": altitude}, "rerun_part": f"part-{i // MAX_BATCH['vmcg']:05d}.rrd"}
+                                     "altitude_m": altitude}, "rerun_part": f"part-{i // MAX_BATCH['vmcg']:05d}.ftpart"}
             start = time.perf_counter()
             result = find_vmcg(aircraft, conditions, keep_histories=keep_histories)
             compute += time.perf_counter() - start

@@ -51,7 +51,7 @@ import json
 import math
 import os
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import SimpleNamespace
@@ -61,7 +61,6 @@ import numpy as np
 import pyarrow as pa
 import rerun as rr
 import rerun.blueprint as rrb
-from rerun.chunk import RrdReader
 
 from .aircraft import Aircraft
 from .results import EngineFailureRun, TimeHistory, VmcaResult, VmcgResult
@@ -712,20 +711,53 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
 # ---------------------------------------------------------------------------------------------
 
 
+class _Part:
+    """A part file: the record batches a worker would send to Rerun, stored instead of sent.
+
+    Each record batch is one Arrow IPC stream behind its length (8 bytes, little endian); its
+    schema metadata holds the run id and the index (timeline) to send it on. Encoding the chunks
+    to ``.rrd`` happens once, in :func:`merge_parts`: parts written as ``.rrd`` would encode every
+    chunk twice and decode it once, and that, not building the columns, is most of what logging costs.
+    """
+
+    def __init__(self, file, run_id: str):
+        self._file, self._run_id = file, run_id.encode()
+
+    def send_record_batch(self, batch: pa.RecordBatch, index: list[str] | None = None) -> None:
+        meta = {_RUN_ID: self._run_id, _INDEX: (index[0] if index else "").encode()}
+        sink = pa.BufferOutputStream()
+        with pa.ipc.new_stream(sink, batch.schema.with_metadata(meta)) as writer:
+            writer.write_batch(batch)
+        frame = sink.getvalue()
+        self._file.write(len(frame).to_bytes(8, "little"))
+        self._file.write(frame)
+
+
+_RUN_ID, _INDEX = b"flighttest:run_id", b"flighttest:index"
+
+
+def _read_part(path: Path) -> Iterator[pa.ipc.RecordBatchStreamReader]:
+    """The record batches of a part file (:class:`_Part`), as stream readers (schema first)."""
+    with pa.memory_map(str(path)) as source:
+        while source.tell() < source.size():
+            n = int.from_bytes(source.read(8), "little")
+            yield pa.ipc.open_stream(source.read_buffer(n))
+
+
 def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]], *,
                aircraft: Aircraft | None = None) -> Path:
-    """Write the V_MCG points of a batch to one ``.rrd`` file, without a viewer.
+    """Write the V_MCG points of a batch to one part file, for :func:`merge_parts`.
 
-    A worker writes each of its batches to a part of its own with this; :func:`merge_parts` then
-    joins the parts into the run's recording. V_MCA points are not written here: a sweep over
-    weight spans batches, and :func:`merge_parts` logs it whole from the point records.
+    A worker writes each of its batches to a part of its own with this: the Rerun columns of its
+    points, ready to send (:class:`_Part`). V_MCA points are not written here: a sweep over weight
+    spans batches, and :func:`merge_parts` logs it whole from the point records.
 
     Parameters
     ----------
     path : str or pathlib.Path
-        File to write (``OUT/rerun/part-<batch>.rrd``); replaced if it exists.
+        File to write (``OUT/rerun/part-<session>-<batch>.ftpart``); replaced if it exists.
     run_id : str
-        Recording id, the same for every part of a run so that they merge into one recording.
+        Recording id, the same for every part of a run; the merge checks it.
     items : sequence of (dict, VmcgResult or VmcaResult or None)
         ``(record, result)`` per point: ``record`` is the point's plain-data record (``point_id``,
         ``kind``, ``label``, ``conditions`` with SI values and the unit in the key, as in
@@ -743,24 +775,20 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
-    rec.save(path)
-    try:
+    with open(path, "wb") as file:
+        part = _Part(file, run_id)
         for record, result in items:
             if isinstance(result, VmcgResult):
-                _log_vmcg(rec, record, result, aircraft)
+                _log_vmcg(part, record, result, aircraft)
             elif result is None:
                 text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
                         f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
                 static = _Batch()
                 static.archetype(f"{point_path(record['point_id'])}/summary", rr.TextDocument, 1, text=[text],
                                  media_type=[rr.MediaType.MARKDOWN])
-                static.send(rec)
+                static.send(part)
             elif not isinstance(result, VmcaResult):
                 raise TypeError(f"point {record['point_id']}: cannot log a {type(result).__name__}")
-    finally:
-        rec.flush()
-        rec.disconnect()
     return path
 
 
@@ -770,8 +798,13 @@ def _point_of(entity_path: str) -> str | None:
     return m.group(1) if m else None
 
 
+def _entity_paths(schema: pa.Schema) -> list[str]:
+    """Entity paths of the component columns of a record batch."""
+    return [f.metadata[b"rerun:entity_path"].decode() for f in schema if f.metadata and b"rerun:entity_path" in f.metadata]
+
+
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
-    """Join the run's parts into ``OUT/timehistories.rrd``, with its V_MCA sweeps and blueprint.
+    """Write ``OUT/timehistories.rrd`` from the run's parts, with its V_MCA sweeps and blueprint.
 
     The point records ``OUT/points/<point_id>.json`` say what goes in: each record names the part
     that holds its point's log (``rerun_part``), so a point computed again on ``--resume`` is taken
@@ -780,7 +813,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     each point's tab by its label.
 
     Parts are read in sorted file-name order, so the same parts always give the same file. The
-    merged file is written next to its final name and moved into place, so a reader never sees a
+    file is written next to its final name and moved into place, so a reader never sees a
     half-written file. With nothing to log the recording holds only a note saying so (``/summary``).
 
     Parameters
@@ -798,7 +831,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     Raises
     ------
     ValueError
-        If a part holds another recording than ``(flighttest, run_id)``.
+        If a part was written for another run than ``run_id``.
     """
     out_dir = Path(out_dir)
     records = [json.loads(f.read_text()) for f in sorted((out_dir / "points").glob("*.json"))]
@@ -806,22 +839,17 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     for record in records:
         if record.get("rerun_part"):
             members.setdefault(record["rerun_part"], set()).add(rr.escape_entity_path_part(record["point_id"]))
-    parts = []
-    for name in sorted(members):
-        reader = RrdReader(out_dir / "rerun" / name)
-        recordings = reader.recordings()
-        if [(r.application_id, r.recording_id) for r in recordings] != [(APPLICATION_ID, run_id)]:
-            found = [(r.application_id, r.recording_id) for r in recordings]
-            raise ValueError(f"{out_dir / 'rerun' / name}: expected one recording ({APPLICATION_ID!r}, {run_id!r}), "
-                             f"found {found}")
-        paths = reader.store().schema().entity_paths()
-        parts.append((reader, members[name], [p for p in paths if _point_of(p) in members[name]],
-                      {_point_of(p) for p in paths} <= members[name]))
-    vmca = [(record, VmcaResult(**record["vmca"])) for record in records if record.get("vmca")]
+    entity_paths = set()
+    for name in sorted(members):  # first pass: the schemas only, for the blueprint
+        for reader in _read_part(out_dir / "rerun" / name):
+            if reader.schema.metadata.get(_RUN_ID) != run_id.encode():
+                found = reader.schema.metadata.get(_RUN_ID, b"").decode()
+                raise ValueError(f"{out_dir / 'rerun' / name}: written for run {found!r}, not {run_id!r}")
+            entity_paths.update(p for p in _entity_paths(reader.schema) if _point_of(p) in members[name])
     groups: dict[str, list] = {}
-    for record, result in vmca:
-        groups.setdefault(_vmca_group(record)[0], []).append((record, result))
-    entity_paths = {p for _, _, paths, _ in parts for p in paths}
+    for record in records:
+        if record.get("vmca"):
+            groups.setdefault(_vmca_group(record)[0], []).append((record, VmcaResult(**record["vmca"])))
     entity_paths |= {f"{group}/speeds_mps" for group in groups}
     labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
     final = out_dir / "timehistories.rrd"
@@ -829,11 +857,12 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
     rec.save(tmp, default_blueprint=default_blueprint(entity_paths, labels))
     try:
-        for reader, points, _, whole in parts:
-            if whole:
-                rec.send_chunks(reader.stream())
-            else:  # some of its points were computed again into a newer part
-                rec.send_chunks(chunk for chunk in reader.stream() if _point_of(chunk.entity_path) in points)
+        for name in sorted(members):
+            for reader in _read_part(out_dir / "rerun" / name):
+                if {_point_of(p) for p in _entity_paths(reader.schema)} <= members[name]:
+                    index = reader.schema.metadata[_INDEX].decode()
+                    for batch in reader:
+                        rec.send_record_batch(batch.replace_schema_metadata(None), index=[index] if index else None)
         for group in sorted(groups):
             _log_vmca(rec, groups[group])
         if not entity_paths:

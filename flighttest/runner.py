@@ -254,7 +254,7 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
                   if not (evaluation and isinstance(evaluation.result, VmcaResult))]
         if logged:
             part = run.rerun / rerun_log[1]
-            tmp = part.with_name(f".{part.stem}.tmp.rrd")
+            tmp = part.with_name(f".{part.name}.tmp")
             for record, _ in logged:
                 record["rerun_part"] = part.name
             log_points(tmp, rerun_log[0], logged, aircraft=aircraft)
@@ -386,6 +386,12 @@ def _versions() -> dict[str, str]:
     return versions
 
 
+def _lower_priority() -> None:
+    """Run this process after the others (the merge yields to the report it runs beside)."""
+    if hasattr(os, "nice"):
+        os.nice(10)
+
+
 def _now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
@@ -474,7 +480,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
             evaluate = functools.partial(evaluate_point, keep_histories=True)
         # part names unique over the run's sessions (a resumed run keeps the parts of the earlier ones)
         tasks = [(campaign.aircraft, batch, evaluate, str(run.path),
-                  (run_id, f"part-{len(manifest['runs']):03d}-{i:05d}.rrd") if rerun else None)
+                  (run_id, f"part-{len(manifest['runs']):03d}-{i:05d}.ftpart") if rerun else None)
                  for i, batch in enumerate(batches)]
         with make_progress(len(todo), progress_stream) as progress:
             for i, done, exc in executor.map_unordered(run_batch, tasks) if tasks else ():
@@ -491,7 +497,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
         from .rerunlog import merge_parts
 
         if merge_in_background:
-            pool = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"))
+            pool = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"), initializer=_lower_priority)
             merging = pool.submit(merge_parts, str(run.path), run_id)
             pool.shutdown(wait=False)  # the pool ends with its one task
         else:

@@ -189,15 +189,17 @@ def store_records(out, items, part: str) -> None:
         (points / f"{record['point_id']}.json").write_text(json.dumps(stored))
 
 
-def write_run(out, items, *, run_id: str = "run-1", parts: int = 1, aircraft: Aircraft | None = None):
-    """Log ``items`` split over ``parts`` part files with their records, as workers would; merge them."""
+def write_run(out, items, *, run_id: str = "run-1", parts: int = 1, aircraft: Aircraft | bool | None = None):
+    """Log ``items`` split over ``parts`` part files with their records, as workers would; merge them.
+
+    ``aircraft`` defaults to the synthetic one; False logs without an aircraft."""
     from pathlib import Path
 
     from flighttest import rerunlog
 
     for k in range(parts):
-        name = f"part-{k:03d}.rrd"
+        name = f"part-{k:03d}.ftpart"
         rerunlog.log_points(Path(out) / "rerun" / name, run_id, items[k::parts],
-                            aircraft=aircraft if aircraft is not None else globals()["aircraft"]())
+                            aircraft=globals()["aircraft"]() if aircraft is None else aircraft or None)
         store_records(out, items[k::parts], name)
     return rerunlog.merge_parts(out, run_id)

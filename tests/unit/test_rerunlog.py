@@ -289,18 +289,17 @@ def test_vmca_sweeps_over_weight(campaign, recording):
 
 def test_failed_point_gets_a_summary(tmp_path):
     record = {**fx.vmcg_record("p9"), "status": "error", "error": "ValueError: boom"}
-    path = rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(record, None)])
+    path = fx.write_run(tmp_path, [(record, None)], run_id="r")
     assert "ValueError: boom" in Recording(path).static("/points/p9/summary", "TextDocument:text")[0]
 
 
 def test_unknown_result_is_refused(tmp_path):
     with pytest.raises(TypeError, match="p1: cannot log a dict"):
-        rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), {})])
+        rerunlog.log_points(tmp_path / "part-0.ftpart", "r", [(fx.vmcg_record("p1"), {})])
 
 
 def test_without_aircraft_no_body_but_cg_paths(tmp_path):
-    path = rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), fx.vmcg_result())])
-    rec = Recording(path)
+    rec = Recording(fx.write_run(tmp_path, [(fx.vmcg_record("p1"), fx.vmcg_result())], run_id="r", aircraft=False))
     assert "/points/p1/world/airplane/body" not in rec.chunks
     labels = rec.static("/points/p1/world", "LineStrips3D:labels")
     assert "CG" in labels and "right main gear" not in labels
@@ -311,7 +310,7 @@ def test_histories_not_kept(tmp_path):
     result = fx.vmcg_result(keep_histories=False)
     governing = fx.run(52.5, 8.9, "recovered")  # the search re-runs the governing point with a history
     result = dataclasses.replace(result, governing=governing)
-    rec = Recording(rerunlog.log_points(tmp_path / "part-0.rrd", "r", [(fx.vmcg_record("p1"), result)]))
+    rec = Recording(fx.write_run(tmp_path, [(fx.vmcg_record("p1"), result)], run_id="r"))
     assert "/points/p1/runs/deviation_m" not in rec.chunks
     _, dev = rec.scalars("/points/p1/governing/deviation_m")
     np.testing.assert_array_equal(dev[:, 0], governing.history.y)
@@ -357,20 +356,20 @@ def test_parts_merge_into_the_same_sweeps(tmp_path, recording):
             if group.endswith(entity):
                 np.testing.assert_array_equal(merged.scalars(group, "weight_kg")[1],
                                               recording.scalars(group, "weight_kg")[1])
-    assert not RrdReader(tmp_path / "rerun" / "part-003.rrd").recordings(), "V_MCA points are not in the parts"
+    assert (tmp_path / "rerun" / "part-003.ftpart").stat().st_size == 0, "V_MCA points are not in the parts"
 
 
 def test_merge_takes_each_point_from_the_part_its_record_names(tmp_path):
     """After --resume a point computed again is in an old part and a new one: only the new counts;
     the old part's other points stay; a part no record names is left out."""
     items = fx.campaign_items()[:3]
-    rerunlog.log_points(tmp_path / "rerun" / "part-000-00000.rrd", "run-1", items, aircraft=fx.aircraft())
-    fx.store_records(tmp_path, items, "part-000-00000.rrd")
+    rerunlog.log_points(tmp_path / "rerun" / "part-000-00000.ftpart", "run-1", items, aircraft=fx.aircraft())
+    fx.store_records(tmp_path, items, "part-000-00000.ftpart")
     again = (items[0][0], fx.vmcg_result(keep_histories=False))  # the same point, computed again
     again = (again[0], dataclasses.replace(again[1], governing=fx.run(52.5, 3.0, "recovered")))
-    rerunlog.log_points(tmp_path / "rerun" / "part-001-00000.rrd", "run-1", [again], aircraft=fx.aircraft())
-    fx.store_records(tmp_path, [again], "part-001-00000.rrd")
-    rerunlog.log_points(tmp_path / "rerun" / "part-001-00001.rrd", "run-1", [(fx.vmcg_record("p9"), fx.vmcg_result())])
+    rerunlog.log_points(tmp_path / "rerun" / "part-001-00000.ftpart", "run-1", [again], aircraft=fx.aircraft())
+    fx.store_records(tmp_path, [again], "part-001-00000.ftpart")
+    rerunlog.log_points(tmp_path / "rerun" / "part-001-00001.ftpart", "run-1", [(fx.vmcg_record("p9"), fx.vmcg_result())])
     merged = Recording(rerunlog.merge_parts(tmp_path, "run-1"))
     _, deviation = merged.scalars("/points/p001/governing/deviation_m")
     np.testing.assert_array_equal(deviation[:, 0], again[1].governing.history.y)
@@ -381,11 +380,11 @@ def test_merge_takes_each_point_from_the_part_its_record_names(tmp_path):
 
 def test_merge_rejects_a_part_of_another_run(tmp_path):
     items = fx.campaign_items()
-    rerunlog.log_points(tmp_path / "rerun" / "part-a.rrd", "run-1", items[:1])
-    rerunlog.log_points(tmp_path / "rerun" / "part-b.rrd", "run-2", items[1:2])
-    fx.store_records(tmp_path, items[:1], "part-a.rrd")
-    fx.store_records(tmp_path, items[1:2], "part-b.rrd")
-    with pytest.raises(ValueError, match="part-b.rrd: expected one recording"):
+    rerunlog.log_points(tmp_path / "rerun" / "part-a.ftpart", "run-1", items[:1])
+    rerunlog.log_points(tmp_path / "rerun" / "part-b.ftpart", "run-2", items[1:2])
+    fx.store_records(tmp_path, items[:1], "part-a.ftpart")
+    fx.store_records(tmp_path, items[1:2], "part-b.ftpart")
+    with pytest.raises(ValueError, match="part-b.ftpart: written for run 'run-2', not 'run-1'"):
         rerunlog.merge_parts(tmp_path, "run-1")
     assert not (tmp_path / "timehistories.rrd").exists()
 
