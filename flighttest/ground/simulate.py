@@ -270,28 +270,30 @@ def _history(model: GroundModel, t, s, aux) -> TimeHistory:
     fi = int(p[P.FAILED])
     side = 0.0 if fi < 0 else float(np.sign(model.engine_y[fi]))
     side = side or 1.0
+    # one copy of each block (the integrator's buffers are longer than the run); fields are views of it
+    t, s, aux = t.copy(), s.copy(), aux.copy()
     psi = s[:, S.PSI]
     return TimeHistory(
-        t=t.copy(),
-        x=s[:, S.X].copy(),
-        y=s[:, S.Y].copy(),
+        t=t,
+        x=s[:, S.X],
+        y=s[:, S.Y],
         y_main_gear=s[:, S.Y] - p[P.XM] * np.sin(psi) + side * p[P.YM] * np.cos(psi),
-        V=s[:, S.V].copy(),
+        V=s[:, S.V],
         V_cas=np.asarray(tas_to_cas(aux[:, A.VA], model.atmosphere)),
-        psi=psi.copy(),
-        chi=s[:, S.CHI].copy(),
+        psi=psi,
+        chi=s[:, S.CHI],
         beta_k=s[:, S.CHI] - psi,
-        r=s[:, S.R].copy(),
-        delta_r=s[:, S.DR].copy(),
-        delta_a=s[:, S.DA].copy(),
-        delta_e=s[:, S.DE].copy(),
-        thrust=aux[:, A.THRUST:].copy(),
-        N_main_left=aux[:, A.NL].copy(),
-        N_main_right=aux[:, A.NR].copy(),
-        N_nose=aux[:, A.NN].copy(),
-        Fy_main_left=aux[:, A.FYL].copy(),
-        Fy_main_right=aux[:, A.FYR].copy(),
-        Fy_nose=aux[:, A.FYN].copy(),
+        r=s[:, S.R],
+        delta_r=s[:, S.DR],
+        delta_a=s[:, S.DA],
+        delta_e=s[:, S.DE],
+        thrust=aux[:, A.THRUST:],
+        N_main_left=aux[:, A.NL],
+        N_main_right=aux[:, A.NR],
+        N_nose=aux[:, A.NN],
+        Fy_main_left=aux[:, A.FYL],
+        Fy_main_right=aux[:, A.FYR],
+        Fy_nose=aux[:, A.FYN],
         engine_names=model.engine_names,
     )
 
