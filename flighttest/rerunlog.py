@@ -52,7 +52,7 @@ import math
 import os
 import re
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Callable
@@ -114,11 +114,16 @@ class Signal:
     name: str  #: entity name, with its unit
     values: Callable[[TimeHistory], np.ndarray]  #: samples (``len(t)``, or ``len(t) x k``) in the unit
     series: Callable[[TimeHistory], list[str]]  #: name of each component
-    colors: tuple[tuple[int, int, int], ...] | None = None  #: RGB of each component (else the viewer's)
+    #: RGB of each component, where the viewer's automatic colors would not tell them apart
+    colors: Callable[[TimeHistory], list[tuple[int, int, int]]] | None = None
 
 
 def _names(*names: str) -> Callable[[TimeHistory], list[str]]:
     return lambda h: list(names)
+
+
+def _rgb(*colors: tuple[int, int, int]) -> Callable[[TimeHistory], list[tuple[int, int, int]]]:
+    return lambda h: list(colors)
 
 
 def _gear_forces(h: TimeHistory) -> np.ndarray:
@@ -136,15 +141,17 @@ _GEAR_FORCES = Signal("gear_forces_kN", _gear_forces,
                              "tire side force main left", "tire side force main right", "tire side force nose"))
 
 #: The signals of the shown run (``governing/`` or ``closest/``), in the units of their names (deg,
-#: kN, m, m/s); one entity each. Colors are given where the panel draws the shown run over the
-#: grey runs of the search; ``deviation_m`` also holds the +- limit lines (:func:`_log_shown`).
+#: kN, m, m/s); one entity each. The panels of the default blueprint get colors (the viewer's
+#: automatic ones can coincide, and the shown run must stand out of the grey runs of the search);
+#: ``deviation_m`` also holds the +- limit lines (:func:`_log_shown`).
 SIGNALS: tuple[Signal, ...] = (
     Signal("deviation_m", lambda h: np.column_stack([h.y, h.y_main_gear]),
-           _names("CG deviation y", "outer main gear (failed side)"), (_BLUE, _TEAL)),
-    _DISTANCE, _SPEED, _HEADING, _YAW_RATE,
+           _names("CG deviation y", "outer main gear (failed side)"), _rgb(_BLUE, _TEAL)),
+    _DISTANCE, _SPEED, replace(_HEADING, colors=_rgb(_BLUE, _ORANGE, _GREEN)), _YAW_RATE,
     Signal("controls_deg", lambda h: np.column_stack([h.delta_r, h.delta_a]) * _DEG,
-           _names("rudder delta_r", "aileron delta_a"), (_BLUE, _ORANGE)),
-    _THRUST, _GEAR_FORCES,
+           _names("rudder delta_r", "aileron delta_a"), _rgb(_BLUE, _ORANGE)),
+    replace(_THRUST, colors=lambda h: [_PALETTE[j % len(_PALETTE)] for j in range(len(h.engine_names))]),
+    _GEAR_FORCES,
 )
 
 #: The signals of every run of the search (``runs/``), one entity each, k series per run. The
@@ -377,10 +384,10 @@ def _log_shown(batch: _Batch, prefix: str, h: TimeHistory, limit: float) -> None
     +- ``limit`` lines [m] in red after the run's own series."""
     for signal in SIGNALS:
         values, names = signal.values(h), signal.series(h)
-        colors = signal.colors
+        colors = signal.colors(h) if signal.colors else None
         if signal.name == "deviation_m":
             values = np.column_stack([values, np.full(len(h.t), limit), np.full(len(h.t), -limit)])
-            names, colors = names + [f"+{limit:g} m limit", f"-{limit:g} m limit"], colors + (_RED, _RED)
+            names, colors = names + [f"+{limit:g} m limit", f"-{limit:g} m limit"], colors + [_RED, _RED]
         widths = [_SHOWN_WIDTH] * len(names) if colors else None
         batch.scalars(f"{prefix}/{signal.name}", values, names=names, colors=colors, widths=widths)
 
@@ -404,8 +411,10 @@ def run_series_order(runs: Sequence[tuple[int, EngineFailureRun]]) -> list[int]:
     """Order of the runs' series in ``runs/``: longest first (ties in search order).
 
     A row then holds the values of the runs still going, a prefix of the series: ended runs are
-    left out instead of padded with NaN (``rerun rrd compare`` finds NaN unequal to NaN, and a
-    null is drawn as 0).
+    left out instead of padded with NaN. Rerun expects as many scalars in every row and marks the
+    view with a warning sign, but draws each run's line up to its end; NaN padding would keep the
+    viewer quiet and break ``rerun rrd compare`` (it finds NaN unequal to NaN), on which the
+    determinism of the log is checked, and a null is drawn as 0.
     """
     lengths = [len(search_samples(run.history)) for _, run in runs]
     return sorted(range(len(runs)), key=lambda j: -lengths[j])
@@ -715,16 +724,18 @@ class _Part:
     """A part file: the record batches a worker would send to Rerun, stored instead of sent.
 
     Each record batch is one Arrow IPC stream behind its length (8 bytes, little endian); its
-    schema metadata holds the run id and the index (timeline) to send it on. Encoding the chunks
-    to ``.rrd`` happens once, in :func:`merge_parts`: parts written as ``.rrd`` would encode every
-    chunk twice and decode it once, and that, not building the columns, is most of what logging costs.
+    schema metadata holds the run id, the index (timeline) to send it on and the entity paths it
+    holds (one point's). Encoding the chunks to ``.rrd`` happens once, in :func:`merge_parts`:
+    parts written as ``.rrd`` would encode every chunk twice and decode it once, and that, not
+    building the columns, is most of what logging costs.
     """
 
     def __init__(self, file, run_id: str):
         self._file, self._run_id = file, run_id.encode()
 
     def send_record_batch(self, batch: pa.RecordBatch, index: list[str] | None = None) -> None:
-        meta = {_RUN_ID: self._run_id, _INDEX: (index[0] if index else "").encode()}
+        entities = dict.fromkeys(f.metadata[b"rerun:entity_path"] for f in batch.schema if f.metadata)
+        meta = {_RUN_ID: self._run_id, _INDEX: (index[0] if index else "").encode(), _ENTITIES: b"\n".join(entities)}
         sink = pa.BufferOutputStream()
         with pa.ipc.new_stream(sink, batch.schema.with_metadata(meta)) as writer:
             writer.write_batch(batch)
@@ -733,7 +744,7 @@ class _Part:
         self._file.write(frame)
 
 
-_RUN_ID, _INDEX = b"flighttest:run_id", b"flighttest:index"
+_RUN_ID, _INDEX, _ENTITIES = b"flighttest:run_id", b"flighttest:index", b"flighttest:entities"
 
 
 def _read_part(path: Path) -> Iterator[pa.ipc.RecordBatchStreamReader]:
@@ -798,11 +809,6 @@ def _point_of(entity_path: str) -> str | None:
     return m.group(1) if m else None
 
 
-def _entity_paths(schema: pa.Schema) -> list[str]:
-    """Entity paths of the component columns of a record batch."""
-    return [f.metadata[b"rerun:entity_path"].decode() for f in schema if f.metadata and b"rerun:entity_path" in f.metadata]
-
-
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     """Write ``OUT/timehistories.rrd`` from the run's parts, with its V_MCA sweeps and blueprint.
 
@@ -814,7 +820,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
 
     Parts are read in sorted file-name order, so the same parts always give the same file. The
     file is written next to its final name and moved into place, so a reader never sees a
-    half-written file. With nothing to log the recording holds only a note saying so (``/summary``).
+    half-written file (nor a stale one: a failed merge leaves none). With nothing to log the recording holds only a note saying so (``/summary``).
 
     Parameters
     ----------
@@ -839,28 +845,26 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     for record in records:
         if record.get("rerun_part"):
             members.setdefault(record["rerun_part"], set()).add(rr.escape_entity_path_part(record["point_id"]))
-    entity_paths = set()
-    for name in sorted(members):  # first pass: the schemas only, for the blueprint
-        for reader in _read_part(out_dir / "rerun" / name):
-            if reader.schema.metadata.get(_RUN_ID) != run_id.encode():
-                found = reader.schema.metadata.get(_RUN_ID, b"").decode()
-                raise ValueError(f"{out_dir / 'rerun' / name}: written for run {found!r}, not {run_id!r}")
-            entity_paths.update(p for p in _entity_paths(reader.schema) if _point_of(p) in members[name])
     groups: dict[str, list] = {}
     for record in records:
         if record.get("vmca"):
             groups.setdefault(_vmca_group(record)[0], []).append((record, VmcaResult(**record["vmca"])))
-    entity_paths |= {f"{group}/speeds_mps" for group in groups}
-    labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
+    entity_paths = {f"{group}/speeds_mps" for group in groups}
     final = out_dir / "timehistories.rrd"
     tmp = final.with_name(final.name + ".tmp")
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
-    rec.save(tmp, default_blueprint=default_blueprint(entity_paths, labels))
+    rec.save(tmp)
     try:
         for name in sorted(members):
             for reader in _read_part(out_dir / "rerun" / name):
-                if {_point_of(p) for p in _entity_paths(reader.schema)} <= members[name]:
-                    index = reader.schema.metadata[_INDEX].decode()
+                meta = reader.schema.metadata
+                if meta.get(_RUN_ID) != run_id.encode():
+                    raise ValueError(f"{out_dir / 'rerun' / name}: written for run "
+                                     f"{meta.get(_RUN_ID, b'').decode()!r}, not {run_id!r}")
+                entities = meta[_ENTITIES].decode().split("\n")
+                if _point_of(entities[0]) in members[name]:  # a record batch holds one point
+                    entity_paths.update(entities)
+                    index = meta[_INDEX].decode()
                     for batch in reader:
                         rec.send_record_batch(batch.replace_schema_metadata(None), index=[index] if index else None)
         for group in sorted(groups):
@@ -869,9 +873,14 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
             empty = _Batch()
             empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])
             empty.send(rec)
-    finally:
-        rec.flush()
+        labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
+        rec.send_blueprint(default_blueprint(entity_paths, labels), make_active=False, make_default=True)
+    except BaseException:
         rec.disconnect()
+        tmp.unlink(missing_ok=True)
+        raise
+    rec.flush()
+    rec.disconnect()
     os.replace(tmp, final)
     return final
 
@@ -893,18 +902,17 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
 
     # runs/ carries no style: its runs are drawn translucent grey, under the shown run's colors
     grey = [rr.SeriesLines(colors=[(*_GREY, 110)], widths=[1.0])]
-    wide = [rr.SeriesLines(widths=[_SHOWN_WIDTH])]
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
                            contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
-        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide,
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend,
                            contents=contents(f"{source}/heading_deg")),
         rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
                            contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
-        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, contents=contents(f"{source}/thrust_kN")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, contents=contents(f"{source}/thrust_kN")),
     )
     left = rrb.Vertical(
         rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",

@@ -386,7 +386,7 @@ def test_merge_rejects_a_part_of_another_run(tmp_path):
     fx.store_records(tmp_path, items[1:2], "part-b.ftpart")
     with pytest.raises(ValueError, match="part-b.ftpart: written for run 'run-2', not 'run-1'"):
         rerunlog.merge_parts(tmp_path, "run-1")
-    assert not (tmp_path / "timehistories.rrd").exists()
+    assert not list(tmp_path.glob("timehistories.rrd*")), "no file, not even a half-written one"
 
 
 def test_merge_without_parts_says_so(tmp_path):
