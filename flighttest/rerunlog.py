@@ -165,9 +165,9 @@ RUN_SIGNALS: tuple[Signal, ...] = (
     _THRUST, _GEAR_FORCES,
 )
 
-#: Array fields of a TimeHistory the signals read (one sample per row).
-_HISTORY_ARRAYS = ("t", "x", "y", "y_main_gear", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a",
-                   "thrust", "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
+#: Array fields of a TimeHistory that :data:`RUN_SIGNALS` read (one sample per row).
+_HISTORY_ARRAYS = ("x", "y", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a", "thrust",
+                   "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
 
 #: Line width of the shown run where it is drawn over the runs of the search [ui points].
 _SHOWN_WIDTH = 2.5
@@ -195,6 +195,7 @@ def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]]:
                       "fill_mode": [rr.components.FillMode.Solid], "show_labels": [False]}),
         (rr.Transform3D, {"translation": [[0, 0, 0]], "quaternion": [[0, 0, 0, 1]]}),
         (rr.ViewCoordinates, {"xyz": [rr.ViewCoordinates.FRD]}),
+        (rr.TextLog, {"text": ["a"], "level": [rr.TextLogLevel.INFO]}),
     ):
         for column in archetype.columns(**fields).partition([1]):
             d = column.component_descriptor()
@@ -248,6 +249,7 @@ class _Batch:
         self.timeline = timeline
         self.fields: list[pa.Field] = []
         self.arrays: list[pa.Array] = []
+        self.entities: dict[str, None] = {}  #: entity paths of the columns, in order
         if duration is not None:
             ns = np.round(np.asarray(duration, dtype=float) * 1e9).astype(np.int64)
             self._index(pa.array(ns, pa.duration("ns")))
@@ -267,6 +269,7 @@ class _Batch:
         meta = {**meta, b"rerun:entity_path": entity.encode()}
         self.fields.append(pa.field(f"{entity}:{meta[b'rerun:component'].decode()}", array.type, metadata=meta))
         self.arrays.append(array)
+        self.entities[entity] = None
 
     def _first_row(self, entity: str, component: str, values: pa.Array) -> None:
         """``values`` as the batch of ``component`` in the first row, null in the others.
@@ -321,12 +324,12 @@ class _Batch:
         if widths is not None:
             self._first_row(entity, "SeriesLines:widths", pa.array(widths, pa.float32()))
 
-    def line_strips(self, entity: str, strips: Sequence[np.ndarray], colors, radii: Sequence[float],
+    def line_strips(self, entity: str, points: np.ndarray, lengths: Sequence[int], colors, radii: Sequence[float],
                     labels: Sequence[str]) -> None:
-        """``LineStrips3D`` in one row (static batches): strips [m], RGB colors, radii [m], labels
-        (shown on hover only)."""
-        points = np.concatenate([np.asarray(st, dtype=np.float32).reshape(-1, 3) for st in strips])
-        offsets = np.concatenate([[0], np.cumsum([len(st) for st in strips])]).astype(np.int32)
+        """``LineStrips3D`` in one row (static batches): the strips one after the other in ``points``
+        (``n x 3`` [m]), ``lengths[j]`` points each; per strip RGB colors, radii [m] and labels (shown
+        on hover only)."""
+        offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int32)
         strip = _instance_type("LineStrips3D:strips")
         self.column(entity, "LineStrips3D:strips",
                     pa.ListArray.from_arrays(pa.array(offsets), _vectors(strip.value_type, points), type=strip))
@@ -362,11 +365,14 @@ class _Batch:
             meta[b"rerun:component_type"] = d.component_type.encode()
         self._add(entity, column.as_arrow_array(), meta)
 
-    def send(self, rec: rr.RecordingStream) -> None:
-        """Log the batch (nothing when it holds no component)."""
-        if len(self.fields) > (1 if self.timeline else 0):
+    def send(self, sink: rr.RecordingStream | _Part) -> None:
+        """Log the batch to a recording, or store it in a part file (nothing when it holds no component)."""
+        if self.entities:
             batch = pa.RecordBatch.from_arrays(self.arrays, schema=pa.schema(self.fields))
-            rec.send_record_batch(batch, index=[self.timeline] if self.timeline else None)
+            if isinstance(sink, _Part):
+                sink.write(batch, self.timeline, list(self.entities))
+            else:
+                sink.send_record_batch(batch, index=[self.timeline] if self.timeline else None)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -438,13 +444,13 @@ def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun
     for (_, run), i in zip(runs, samples):
         if not np.array_equal(run.history.t[i], grid[:len(i)]):
             raise ValueError("the runs of a search do not share one time grid")
-    # the logged samples of every run one after the other: each signal is computed once for all
-    stacked = SimpleNamespace(engine_names=runs[0][1].history.engine_names, **{
-        name: np.concatenate([getattr(run.history, name)[i] for (_, run), i in zip(runs, samples)])
-        for name in _HISTORY_ARRAYS})
+    # the logged samples of every run, row by row and in each row run by run (the runs still
+    # going), picked from the runs' histories end to end: each signal is computed once for all
+    starts = np.cumsum([0] + [len(run.history.t) for _, run in runs[:-1]])
     rows = np.concatenate([np.arange(n) for n in lengths])
-    # the stacked samples reordered row by row, and in each row run by run (the runs still going)
-    by_row = np.argsort(rows, kind="stable")
+    picked = np.concatenate([start + i for start, i in zip(starts, samples)])[np.argsort(rows, kind="stable")]
+    stacked = SimpleNamespace(engine_names=runs[0][1].history.engine_names, **{
+        name: np.concatenate([getattr(run.history, name) for _, run in runs])[picked] for name in _HISTORY_ARRAYS})
     going = np.bincount(rows, minlength=len(grid))
     labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
     for signal in RUN_SIGNALS:
@@ -452,7 +458,7 @@ def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun
         k = values.shape[1]
         series = signal.series(runs[0][1].history)
         names = labels if k == 1 else [f"{label} {n}" for label in labels for n in series]
-        batch.scalars(f"{prefix}/runs/{signal.name}", values[by_row], counts=going * k, names=names)
+        batch.scalars(f"{prefix}/runs/{signal.name}", values, counts=going * k, names=names)
 
 
 def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) -> _Batch:
@@ -466,9 +472,9 @@ def _log_search(prefix: str, result: VmcgResult, governing_index: int | None) ->
         if k == governing_index:
             text += "  <- sets V_MCG"
         lines.append(text)
-        levels.append(rr.TextLogLevel.INFO if s.outcome == "recovered" else rr.TextLogLevel.WARN)
-    for column in rr.TextLog.columns(text=lines, level=levels):
-        batch.component(f"{prefix}/search", column)
+        levels.append("INFO" if s.outcome == "recovered" else "WARN")
+    batch.column(f"{prefix}/search", "TextLog:text", pa.array(lines, pa.utf8()))
+    batch.column(f"{prefix}/search", "TextLog:level", pa.array(levels, pa.utf8()))
     batch.scalars(f"{prefix}/search", [[r.summary.V_ef, r.summary.d_max, result.deviation_limit] for r in result.runs],
                   names=["engine-failure speed V_ef [m/s]", "d_max [m]", "deviation limit [m]"])
     return batch
@@ -559,26 +565,30 @@ def _log_world(static: _Batch, prefix: str, result: VmcgResult, shown: EngineFai
     half, limit, z = RUNWAY_WIDTH / 2, result.deviation_limit, -0.02
     static.column(world, "ViewCoordinates:xyz")  # FRD
     static.boxes(world, [[(x_start + x_end) / 2, 0.0, 0.05]], [[(x_end - x_start) / 2, half, 0.05]], [(70, 72, 78)])
-    strips = [np.array([[x_start, y, z], [x_end, y, z]]) for y in (-half, half, -limit, limit)]
+    lines = np.array([[[x_start, y, z], [x_end, y, z]] for y in (-half, half, -limit, limit)]).reshape(-1, 3)
     colors, radii = [(240, 240, 240)] * 2 + [_RED] * 2, [0.3, 0.3, 0.2, 0.2]
     labels = ["runway edge"] * 2 + [f"-{limit:g} m limit", f"+{limit:g} m limit"]
-    dashes = [np.array([[x0, 0.0, z], [x0 + 30.0, 0.0, z]]) for x0 in np.arange(x_start, x_end - 30.0, 50.0)]
-    strips, colors = strips + dashes, colors + [(240, 240, 240)] * len(dashes)
-    radii, labels = radii + [0.25] * len(dashes), labels + ["centerline"] * len(dashes)
+    x0 = np.arange(x_start, x_end - 30.0, 50.0)  # centerline dashes, 30 m every 50 m
+    dashes = np.column_stack([np.column_stack([x0, x0 + 30.0]).ravel(), np.zeros(2 * len(x0)), np.full(2 * len(x0), z)])
+    pieces, lengths = [lines, dashes], [2] * (4 + len(x0))
+    colors, radii, labels = colors + [(240, 240, 240)] * len(x0), radii + [0.25] * len(x0), labels + ["centerline"] * len(x0)
     # the search's CG paths at the samples of runs/ (grey); the shown run's tracks at full rate
     others = [run.history for run in result.runs if run is not shown and run.history is not None]
     for h in others:
         i = search_samples(h)
-        strips.append(np.column_stack([h.x[i], h.y[i], np.full(len(i), -0.1)]))
+        pieces.append(np.column_stack([h.x[i], h.y[i], np.full(len(i), -0.1)]))
+        lengths.append(len(i))
     colors, radii, labels = colors + [_GREY] * len(others), radii + [0.1] * len(others), labels + ["CG, other run"] * len(others)
     if shown is not None and shown.history is not None:
-        strips.append(ground_track(shown.history, (0.0, 0.0), -0.15))
-        colors, radii, labels = colors + [_BLUE], radii + [0.25], labels + ["CG"]
+        tracks = [((0.0, 0.0), _BLUE, 0.25, "CG")]
         if airframe is not None:
-            strips += [ground_track(shown.history, arm, -0.15) for arm in airframe.main_gear]
-            colors, radii = colors + [_TEAL] * 2, radii + [0.2] * 2
-            labels += ["left main gear", "right main gear"]
-    static.line_strips(world, strips, colors, radii, labels)
+            tracks += [(airframe.main_gear[0], _TEAL, 0.2, "left main gear"),
+                       (airframe.main_gear[1], _TEAL, 0.2, "right main gear")]
+        for arm, color, radius, label in tracks:
+            pieces.append(ground_track(shown.history, arm, -0.15))
+            lengths.append(len(shown.history.t))
+            colors, radii, labels = colors + [color], radii + [radius], labels + [label]
+    static.line_strips(world, np.concatenate(pieces), lengths, colors, radii, labels)
     if airframe is not None and shown is not None and shown.history is not None:
         static.boxes(f"{world}/airplane/body", airframe.centers, airframe.half_sizes, airframe.colors, airframe.labels)
 
@@ -723,8 +733,8 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
 class _Part:
     """A part file: the record batches a worker would send to Rerun, stored instead of sent.
 
-    Each record batch is one Arrow IPC stream behind its length (8 bytes, little endian); its
-    schema metadata holds the run id, the index (timeline) to send it on and the entity paths it
+    Each record batch is two Arrow IPC messages, its schema and its data, each behind its length
+    (8 bytes, little endian); the schema's metadata holds the run id, the index (timeline) to send it on and the entity paths it
     holds (one point's). Encoding the chunks to ``.rrd`` happens once, in :func:`merge_parts`:
     parts written as ``.rrd`` would encode every chunk twice and decode it once, and that, not
     building the columns, is most of what logging costs.
@@ -733,26 +743,24 @@ class _Part:
     def __init__(self, file, run_id: str):
         self._file, self._run_id = file, run_id.encode()
 
-    def send_record_batch(self, batch: pa.RecordBatch, index: list[str] | None = None) -> None:
-        entities = dict.fromkeys(f.metadata[b"rerun:entity_path"] for f in batch.schema if f.metadata)
-        meta = {_RUN_ID: self._run_id, _INDEX: (index[0] if index else "").encode(), _ENTITIES: b"\n".join(entities)}
-        sink = pa.BufferOutputStream()
-        with pa.ipc.new_stream(sink, batch.schema.with_metadata(meta)) as writer:
-            writer.write_batch(batch)
-        frame = sink.getvalue()
-        self._file.write(len(frame).to_bytes(8, "little"))
-        self._file.write(frame)
+    def write(self, batch: pa.RecordBatch, index: str | None, entities: list[str]) -> None:
+        """Store ``batch`` of ``entities``, to be sent on timeline ``index`` (None: static)."""
+        meta = {_RUN_ID: self._run_id, _INDEX: (index or "").encode(), _ENTITIES: "\n".join(entities).encode()}
+        for message in (batch.schema.with_metadata(meta).serialize(), batch.serialize()):
+            self._file.write(message.size.to_bytes(8, "little"))
+            self._file.write(message)
 
 
 _RUN_ID, _INDEX, _ENTITIES = b"flighttest:run_id", b"flighttest:index", b"flighttest:entities"
 
 
-def _read_part(path: Path) -> Iterator[pa.ipc.RecordBatchStreamReader]:
-    """The record batches of a part file (:class:`_Part`), as stream readers (schema first)."""
+def _read_part(path: Path) -> Iterator[tuple[pa.Schema, pa.Buffer]]:
+    """The record batches of a part file (:class:`_Part`): each one's schema, and its message to
+    read with :func:`pyarrow.ipc.read_record_batch`."""
     with pa.memory_map(str(path)) as source:
         while source.tell() < source.size():
-            n = int.from_bytes(source.read(8), "little")
-            yield pa.ipc.open_stream(source.read_buffer(n))
+            schema = pa.ipc.read_schema(source.read_buffer(int.from_bytes(source.read(8), "little")))
+            yield schema, source.read_buffer(int.from_bytes(source.read(8), "little"))
 
 
 def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]], *,
@@ -856,8 +864,8 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     rec.save(tmp)
     try:
         for name in sorted(members):
-            for reader in _read_part(out_dir / "rerun" / name):
-                meta = reader.schema.metadata
+            for schema, message in _read_part(out_dir / "rerun" / name):
+                meta = schema.metadata
                 if meta.get(_RUN_ID) != run_id.encode():
                     raise ValueError(f"{out_dir / 'rerun' / name}: written for run "
                                      f"{meta.get(_RUN_ID, b'').decode()!r}, not {run_id!r}")
@@ -865,8 +873,8 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
                 if _point_of(entities[0]) in members[name]:  # a record batch holds one point
                     entity_paths.update(entities)
                     index = meta[_INDEX].decode()
-                    for batch in reader:
-                        rec.send_record_batch(batch.replace_schema_metadata(None), index=[index] if index else None)
+                    batch = pa.ipc.read_record_batch(message, schema.remove_metadata())
+                    rec.send_record_batch(batch, index=[index] if index else None)
         for group in sorted(groups):
             _log_vmca(rec, groups[group])
         if not entity_paths:
