@@ -7,10 +7,11 @@ per batch of ``MAX_BATCH`` points, ``log_points`` of their results into one part
 aircraft, as a worker does; at the end ``merge_parts`` of all the parts, whose time is shared
 over the points.
 
-The same is done with ``keep_histories=False`` (only the governing run has a history, what the
-runner's evaluator asks for today). Prints, per mode, the runs and samples logged and
-``log_ms=<per point> compute_ms=<per point> ratio=<log/compute>``; the last line is the full
-search log.
+The same is done with ``keep_histories=False`` (only the governing run has a history). Prints,
+per mode, the runs and samples logged and, per point, ``worker_ms`` (``log_points``, in the
+workers), ``merge_ms`` (``merge_parts``, which encodes the ``.rrd``; ``flighttest run`` does it
+beside the report) and ``compute_ms`` (``find_vmcg``), with ``worker_ratio`` = worker/compute and
+``ratio`` = (worker + merge)/compute; the last line is the full search log, what a run logs.
 
     .venv/bin/python benchmarks/bench_rerunlog.py [--points N]
 """
@@ -87,10 +88,11 @@ def measure(aircraft, points, keep_histories: bool) -> None:
         merge = time.perf_counter() - start
         size = merged.stat().st_size
     n = len(points)
-    print(f"keep_histories={keep_histories}: {n} points, {runs / n:.1f} runs logged per point, {samples} samples; "
-          f"log {1e3 * log / n:.2f} ms/point, merge {merge:.2f} s ({1e3 * merge / n:.2f} ms/point), {size / 1e6:.1f} MB")
-    log_ms, compute_ms = 1e3 * (log + merge) / n, 1e3 * compute / n
-    print(f"log_ms={log_ms:.2f} compute_ms={compute_ms:.2f} ratio={log_ms / compute_ms:.3f}")
+    print(f"keep_histories={keep_histories}: {n} points, {runs / n:.1f} runs logged per point, {samples} samples, "
+          f"{size / 1e6:.1f} MB")
+    worker_ms, merge_ms, compute_ms = 1e3 * log / n, 1e3 * merge / n, 1e3 * compute / n
+    print(f"worker_ms={worker_ms:.2f} merge_ms={merge_ms:.2f} compute_ms={compute_ms:.2f} "
+          f"worker_ratio={worker_ms / compute_ms:.3f} ratio={(worker_ms + merge_ms) / compute_ms:.3f}")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""kill -9 in the middle of a run, then --resume: nothing lost, nothing computed twice."""
+"""kill -9 in the middle of a run, then --resume: nothing lost, nothing computed twice; with the
+Rerun log on, the merged log holds every point once and equals a clean run's."""
 
 from __future__ import annotations
 
@@ -11,25 +12,30 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pytest
+from rerun.chunk import RrdReader
 
 from flighttest.campaign import load_campaign
 from flighttest.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "campaigns" / "demo-matrix.yaml"
-OPTIONS = ["--jobs", "2", "--no-pdf", "--no-rerun"]
+OPTIONS = ["--jobs", "2", "--no-pdf"]
+RERUN = str(Path(sys.executable).parent / "rerun")
 
 
 def stored(out: Path) -> dict[str, bytes]:
     return {p.stem: p.read_bytes() for p in (out / "points").glob("*.json")}
 
 
-def test_kill_9_then_resume_equals_a_clean_run(tmp_path):
+@pytest.mark.parametrize("log", ["--no-rerun", "rerun"])
+def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log):
+    options = OPTIONS + (["--no-rerun"] if log == "--no-rerun" else [])
     out = tmp_path / "crashed"
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     process = subprocess.Popen(
         [sys.executable, "-c", "import sys; from flighttest.cli import main; sys.exit(main(sys.argv[1:]))",
-         "run", str(DEMO), "-o", str(out), *OPTIONS],
+         "run", str(DEMO), "-o", str(out), *options],
         env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     n_points = len(load_campaign(DEMO).points)
     deadline = time.monotonic() + 120
@@ -42,7 +48,7 @@ def test_kill_9_then_resume_equals_a_clean_run(tmp_path):
     before = stored(out)
     assert 4 <= len(before) < n_points
 
-    assert main(["run", str(DEMO), "-o", str(out), "--resume", *OPTIONS]) == 0
+    assert main(["run", str(DEMO), "-o", str(out), "--resume", *options]) == 0
     after = stored(out)
     manifest = pd.read_json(out / "manifest.json", typ="series")
     last = manifest["runs"][-1]
@@ -51,9 +57,17 @@ def test_kill_9_then_resume_equals_a_clean_run(tmp_path):
     assert set(last["computed"]) | set(before) == set(after) and len(after) == n_points
     assert all(after[k] == v for k, v in before.items())  # the stored records are untouched
 
-    assert main(["run", str(DEMO), "-o", str(tmp_path / "clean"), *OPTIONS]) == 0
+    assert main(["run", str(DEMO), "-o", str(tmp_path / "clean"), *options]) == 0
     resumed = pd.read_parquet(out / "results.parquet")
     clean = pd.read_parquet(tmp_path / "clean" / "results.parquet")
     numbers = clean.select_dtypes("number").columns
     assert resumed.drop(columns=numbers).equals(clean.drop(columns=numbers))
     np.testing.assert_allclose(resumed[numbers].to_numpy(), clean[numbers].to_numpy(), rtol=0, atol=1e-9)
+
+    if log == "rerun":  # every point once, from the part its record names; the same data as a clean run
+        entities = [chunk.entity_path for chunk in RrdReader(out / "timehistories.rrd").store().stream().to_chunks()]
+        for point_id in after:
+            assert entities.count(f"/points/{point_id}/summary") == 1, point_id
+        proc = subprocess.run([RERUN, "rrd", "compare", "--unordered", str(out / "timehistories.rrd"),
+                               str(tmp_path / "clean" / "timehistories.rrd")], capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
