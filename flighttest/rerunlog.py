@@ -698,8 +698,9 @@ def _vmca_group(record: dict) -> tuple[str, str]:
     return f"/vmca/{rr.escape_entity_path_part(description)}", description
 
 
-def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
-    """One sweep over weight: speeds, control angles and the branch, on ``weight_kg``."""
+def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]], describe: bool) -> None:
+    """One sweep over weight: speeds, control angles and the branch, on ``weight_kg``; the series
+    names carry the sweep's conditions if ``describe`` (when several sweeps share the plots)."""
     group, description = _vmca_group(entries[0][0])
     entries = sorted(entries, key=lambda e: (e[0]["conditions"]["weight_kg"], e[0]["point_id"]))
     batch = _Batch(WEIGHT, sequence=[int(round(record["conditions"]["weight_kg"])) for record, _ in entries])
@@ -713,7 +714,7 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]]) -> None:
         ("speeds_mps", speeds, ["V_MCA (CAS)", "V_S (CAS)", "1.13 V_SR (CAS)"]),
         ("angles_deg", angles, ["rudder", "aileron", "sideslip"]),
     ):
-        batch.scalars(f"{group}/{name}", values, names=[f"{n} {description}" for n in names],
+        batch.scalars(f"{group}/{name}", values, names=[f"{n} {description}" if describe else n for n in names],
                       colors=list(_PALETTE[:3]), widths=[2.0] * 3)
     text = [f"{record['point_id']} {record.get('label', '')}: "
             + (f"V_MCA {r.V_mca_cas:.2f} m/s CAS, {r.branch}, V_MCA/V_S {r.ratio_to_stall:.3f}"
@@ -876,7 +877,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
                     batch = pa.ipc.read_record_batch(message, schema.remove_metadata())
                     rec.send_record_batch(batch, index=[index] if index else None)
         for group in sorted(groups):
-            _log_vmca(rec, groups[group])
+            _log_vmca(rec, groups[group], describe=len(groups) > 1)
         if not entity_paths:
             empty = _Batch()
             empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])

@@ -436,3 +436,14 @@ def test_real_main_gear_track_matches_the_physics(real):
     strips = recording.static("/points/real/world", "LineStrips3D:strips")
     right = np.array(strips[labels.index("right main gear")])
     np.testing.assert_allclose(right[:, 1], result.governing.history.y_main_gear, atol=1e-3)  # float32
+
+
+def test_vmca_series_are_named_by_their_conditions_only_when_sweeps_share_the_plots(tmp_path, recording):
+    group = next(p for p in recording.chunks if p.startswith("/vmca/") and p.endswith("/speeds_mps"))
+    _, names = recording.column(group, "SeriesLines:names", "weight_kg")
+    assert names[0][0].startswith("V_MCA (CAS) ") and "altitude_m=" in names[0][0], "two sweeps: named apart"
+    one = [(r, res) for r, res in fx.campaign_items() if r["kind"] == "vmca" and r["conditions"]["altitude_m"] == 0.0]
+    single = Recording(write_run(tmp_path, one))
+    group = next(p for p in single.chunks if p.endswith("/speeds_mps"))
+    _, names = single.column(group, "SeriesLines:names", "weight_kg")
+    assert names[0] == ["V_MCA (CAS)", "V_S (CAS)", "1.13 V_SR (CAS)"]
