@@ -846,7 +846,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     Raises
     ------
     ValueError
-        If a part was written for another run than ``run_id``.
+        If a part was written for another run than ``run_id``, or lacks a point its record names it for.
     """
     out_dir = Path(out_dir)
     records = [json.loads(f.read_text()) for f in sorted((out_dir / "points").glob("*.json"))]
@@ -865,17 +865,22 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     rec.save(tmp)
     try:
         for name in sorted(members):
+            found = set()
             for schema, message in _read_part(out_dir / "rerun" / name):
                 meta = schema.metadata
                 if meta.get(_RUN_ID) != run_id.encode():
                     raise ValueError(f"{out_dir / 'rerun' / name}: written for run "
                                      f"{meta.get(_RUN_ID, b'').decode()!r}, not {run_id!r}")
                 entities = meta[_ENTITIES].decode().split("\n")
-                if _point_of(entities[0]) in members[name]:  # a record batch holds one point
+                if (point := _point_of(entities[0])) in members[name]:  # a record batch holds one point
+                    found.add(point)
                     entity_paths.update(entities)
                     index = meta[_INDEX].decode()
                     batch = pa.ipc.read_record_batch(message, schema.remove_metadata())
                     rec.send_record_batch(batch, index=[index] if index else None)
+            if missing := members[name] - found:
+                raise ValueError(f"{out_dir / 'rerun' / name}: holds no log of point {', '.join(sorted(missing))}, "
+                                 "which its record says it does")
         for group in sorted(groups):
             _log_vmca(rec, groups[group], describe=len(groups) > 1)
         if not entity_paths:

@@ -9,7 +9,7 @@ Rerun log timehistories.rrd and the report (report.html, report.pdf).
 An existing OUT is never overwritten without ``--force``.
 
 Exit status: 0 every point ok (or not demonstrable), 1 some point failed numerically (the others
-completed; see the ``message`` column), 2 bad input or usage.
+completed; see the ``message`` column) or the Rerun log could not be written, 2 bad input or usage.
 """
 
 from __future__ import annotations
@@ -74,7 +74,12 @@ def run(args) -> int:
     try:
         render_report(outcome.run.path, pdf=not args.no_pdf)  # while the Rerun log merges
     finally:
-        rerun_log = outcome.rerun_merge.result() if outcome.rerun_merge is not None else None
+        rerun_log, rerun_error = None, None
+        if outcome.rerun_merge is not None:
+            try:
+                rerun_log = outcome.rerun_merge.result()
+            except (OSError, ValueError) as exc:  # e.g. a part of another run in OUT/rerun, a full disk
+                rerun_error = f"{type(exc).__name__}: {exc}"
 
     n, failed = len(outcome.records), outcome.failed
     not_demonstrable = sum(r["status"] == "not_demonstrable" for r in outcome.records)
@@ -83,9 +88,12 @@ def run(args) -> int:
     print(f"results: {outcome.run.path / 'results.csv'}")
     if rerun_log is not None:
         print(f"time histories: {rerun_log} (flighttest view {outcome.run.path})")
+    if rerun_error is not None:
+        print(f"error: the Rerun log timehistories.rrd was not written (the results are): {rerun_error}",
+              file=sys.stderr)
     for point_id in failed[:10]:
         record = next(r for r in outcome.records if r["point_id"] == point_id)
         print(f"failed: {point_id} ({record['label']}): {record['error']}", file=sys.stderr)
     if len(failed) > 10:
         print(f"... and {len(failed) - 10} more failed points (see results.csv)", file=sys.stderr)
-    return 1 if failed else 0
+    return 1 if failed or rerun_error else 0

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 import flighttest.cli.run as cli_run
-from flighttest import __version__
+from flighttest import __version__, rerunlog
 from flighttest.cli import SUBCOMMANDS, main
 from flighttest.runner import run_campaign
 from flighttest.store import RESULT_COLUMNS
@@ -114,6 +114,18 @@ def test_run_huang_table1(tmp_path, capsys):
     capsys.readouterr()
     assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--no-pdf", "--no-rerun"]) == 2
     assert "--resume" in capsys.readouterr().err
+
+    # a part that lost its points: the results stand, the log is refused with a message
+    record_file = out / "points" / f"{results['point_id'][0]}.json"
+    record = json.loads(record_file.read_text())
+    (out / "rerun" / record["rerun_part"]).rename(out / "rerun" / "part-999-00000.ftpart")
+    rerunlog.log_points(out / "rerun" / record["rerun_part"], record["point_id"], [])
+    (out / "timehistories.rrd").unlink()
+    assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--no-pdf", "--resume"]) == 1
+    captured = capsys.readouterr()
+    assert "Rerun log timehistories.rrd was not written (the results are)" in captured.err
+    assert f"holds no log of point {record['point_id']}" in captured.err and "Traceback" not in captured.err
+    assert pd.read_csv(out / "results.csv").equals(results) and not (out / "timehistories.rrd").exists()
 
 
 def test_run_b747_vmca(tmp_path):
