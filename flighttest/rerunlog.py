@@ -19,15 +19,15 @@ to 1 kg).
 ``/points/<point_id>/summary``
     Markdown summary of the point (static).
 ``/points/<point_id>/governing/<signal>``
-    The run that sets V_MCG, every signal group of :data:`SIGNALS` (one entity per plot panel:
-    ``deviation_m`` CG and main gear with the +- limit lines, ``distance_m``, ``speed_mps``,
-    ``heading_deg`` heading, track and path sideslip, ``yaw_rate_degps``, ``controls_deg`` rudder
-    and aileron, ``thrust_kN``, ``gear_forces_kN`` wheel loads and tire side forces), on its own
-    ``sim_time`` samples (full rate). When control was not demonstrable, ``closest/<signal>``
-    holds the closest attempt instead.
+    The run that sets V_MCG, each signal group of :data:`SIGNALS` (one entity per plot panel:
+    ``deviation_m`` CG and main gear with the +- limit lines, ``heading_deg`` heading, track and
+    path sideslip, ``controls_deg`` rudder and aileron, ``thrust_kN``), at every integration step.
+    When control was not demonstrable, ``closest/<signal>`` holds the closest attempt instead.
 ``/points/<point_id>/runs/<signal>``
-    Every run of the search that kept its history (the governing one too), each signal of
-    :data:`RUN_SIGNALS`, k series per run, longest run first (:func:`run_series_order`), named
+    Every run of the search that kept its history (the shown one too, its series marked "sets
+    V_MCG" or "closest attempt"), each signal of :data:`RUN_SIGNALS` (deviation, distance, speeds,
+    heading, track, sideslip, yaw rate, rudder, aileron, thrusts, wheel loads and tire side
+    forces), k series per run, longest run first (:func:`run_series_order`), named
     ``#<step> V_ef ...``, at its :func:`search_samples` (10 Hz, on the grid the runs share); a row
     holds the runs still going, so an ended run simply stops (no NaN padding).
 ``/points/<point_id>/search``
@@ -140,18 +140,19 @@ _GEAR_FORCES = Signal("gear_forces_kN", _gear_forces,
                       _names("wheel load main left", "wheel load main right", "wheel load nose",
                              "tire side force main left", "tire side force main right", "tire side force nose"))
 
-#: The signals of the shown run (``governing/`` or ``closest/``), in the units of their names (deg,
-#: kN, m, m/s); one entity each. The panels of the default blueprint get colors (the viewer's
-#: automatic ones can coincide, and the shown run must stand out of the grey runs of the search);
-#: ``deviation_m`` also holds the +- limit lines (:func:`_log_shown`).
+#: The signals of the shown run (``governing/`` or ``closest/``) at every integration step, in
+#: the units of their names (deg, kN, m); one entity each: the panels of the default blueprint.
+#: Its other signals (distance, speeds, yaw rate, gear forces) are in ``runs/`` with every run's,
+#: under a series name that says so: an entity costs more to log than its samples. The panels get
+#: colors (the viewer's automatic ones can coincide, and the shown run must stand out of the grey
+#: runs of the search); ``deviation_m`` also holds the +- limit lines (:func:`_log_shown`).
 SIGNALS: tuple[Signal, ...] = (
     Signal("deviation_m", lambda h: np.column_stack([h.y, h.y_main_gear]),
            _names("CG deviation y", "outer main gear (failed side)"), _rgb(_BLUE, _TEAL)),
-    _DISTANCE, _SPEED, replace(_HEADING, colors=_rgb(_BLUE, _ORANGE, _GREEN)), _YAW_RATE,
+    replace(_HEADING, colors=_rgb(_BLUE, _ORANGE, _GREEN)),
     Signal("controls_deg", lambda h: np.column_stack([h.delta_r, h.delta_a]) * _DEG,
            _names("rudder delta_r", "aileron delta_a"), _rgb(_BLUE, _ORANGE)),
     replace(_THRUST, colors=lambda h: [_PALETTE[j % len(_PALETTE)] for j in range(len(h.engine_names))]),
-    _GEAR_FORCES,
 )
 
 #: The signals of every run of the search (``runs/``), one entity each, k series per run. The
@@ -394,7 +395,8 @@ def _log_shown(batch: _Batch, prefix: str, h: TimeHistory, limit: float) -> None
         if signal.name == "deviation_m":
             values = np.column_stack([values, np.full(len(h.t), limit), np.full(len(h.t), -limit)])
             names, colors = names + [f"+{limit:g} m limit", f"-{limit:g} m limit"], colors + [_RED, _RED]
-        widths = [_SHOWN_WIDTH] * len(names) if colors else None
+        # wide lines where the panel draws the runs of the search too (elsewhere the view's default)
+        widths = [_SHOWN_WIDTH] * len(names) if signal.name in ("deviation_m", "controls_deg") else None
         batch.scalars(f"{prefix}/{signal.name}", values, names=names, colors=colors, widths=widths)
 
 
@@ -434,8 +436,8 @@ def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun
     The runs' series come in :func:`run_series_order` (longest first), k per run for a
     k-component signal, at the runs' :func:`search_samples`; ``grid`` [s] holds those times of the
     longest run, which every run shares from the cut until it ends. A row holds the runs still
-    going (a prefix of the series). The series names carry the search step and V_ef, and say which
-    run is shown in color from ``<shown_as>/``. No style is logged: the blueprint draws these in
+    going (a prefix of the series). The series names carry the search step and V_ef, and mark the
+    shown run ("sets V_MCG" or "closest attempt"), drawn in color from ``<shown_as>/``. No style is logged: the blueprint draws these in
     translucent grey under the shown run; elsewhere the viewer gives each run its own color.
     """
     runs = [runs[j] for j in run_series_order(runs)]
@@ -452,7 +454,8 @@ def _log_runs(batch: _Batch, prefix: str, runs: list[tuple[int, EngineFailureRun
     stacked = SimpleNamespace(engine_names=runs[0][1].history.engine_names, **{
         name: np.concatenate([getattr(run.history, name) for _, run in runs])[picked] for name in _HISTORY_ARRAYS})
     going = np.bincount(rows, minlength=len(grid))
-    labels = [_run_label(step, run) + (f" (shown: see {shown_as}/)" if step == shown_step else "") for step, run in runs]
+    shown = " (sets V_MCG)" if shown_as == "governing" else " (closest attempt)"
+    labels = [_run_label(step, run) + (shown if step == shown_step else "") for step, run in runs]
     for signal in RUN_SIGNALS:
         values = np.asarray(signal.values(stacked), dtype=float).reshape(len(rows), -1)
         k = values.shape[1]
@@ -612,7 +615,8 @@ def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | No
                      f"`{result.failed_engine}`.")
         if result.window:
             lines.append(f"Controllable engine-failure speeds: {result.window[0]:.2f} to {result.window[1]:.2f} m/s.")
-        lines.append("The run that sets V_MCG is under `governing/`.")
+        lines.append("The run that sets V_MCG: deviation, heading, controls and thrust at every step under "
+                     "`governing/`; every signal at 10 Hz in `runs/` (its series say *sets V_MCG*).")
     else:
         lines.append(f"**Control not demonstrable**: {result.reason}")
         if shown is not None:
@@ -916,17 +920,18 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
 
     # runs/ carries no style: its runs are drawn translucent grey, under the shown run's colors
     grey = [rr.SeriesLines(colors=[(*_GREY, 110)], widths=[1.0])]
+    wide = [rr.SeriesLines(widths=[_SHOWN_WIDTH])]
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
                            contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
-        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend,
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide,
                            contents=contents(f"{source}/heading_deg")),
         rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
                            plot_legend=rrb.PlotLegend(visible=False),
                            contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
-        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, contents=contents(f"{source}/thrust_kN")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, contents=contents(f"{source}/thrust_kN")),
     )
     left = rrb.Vertical(
         rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",

@@ -113,9 +113,13 @@ def test_signal_units(campaign, recording):
     np.testing.assert_allclose(controls, np.degrees(np.column_stack([h.delta_r, h.delta_a])), rtol=1e-15)
     _, heading = recording.scalars(f"{prefix}/governing/heading_deg")
     np.testing.assert_allclose(heading, np.degrees(np.column_stack([h.psi, h.chi, h.beta_k])), rtol=1e-15)
-    _, forces = recording.scalars(f"{prefix}/governing/gear_forces_kN")
-    np.testing.assert_allclose(forces * 1000, np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left,
-                                                               h.Fy_main_right, h.Fy_nose]), rtol=1e-15)
+    # the governing run's gear forces: its 6 series in runs/ (at the search samples)
+    column = run_series_order(list(enumerate(result.runs))).index(result.runs.index(result.governing))
+    _, forces = recording.scalars(f"{prefix}/runs/gear_forces_kN")
+    i = search_samples(h)
+    np.testing.assert_allclose(forces[:len(i), 6 * column:6 * column + 6] * 1000,
+                               np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left,
+                                                h.Fy_main_right, h.Fy_nose])[i], rtol=1e-15)
     _, thrust = recording.scalars(f"{prefix}/governing/thrust_kN")
     np.testing.assert_allclose(thrust * 1000, h.thrust, rtol=1e-15)
     assert thrust.shape == (len(h.t), 4)
@@ -167,7 +171,7 @@ def test_run_series_are_named_by_step_and_speed_and_carry_no_style(campaign, rec
     prefix = point_path(record["point_id"])
     runs = [(k, result.runs[k]) for k in run_series_order(list(enumerate(result.runs)))]
     labels = [f"#{k} V_ef {r.summary.V_ef:.2f} m/s ({r.summary.V_ef * 3600 / 1852:.1f} kt)"
-              + (" (shown: see governing/)" if r is result.governing else "") for k, r in runs]
+              + (" (sets V_MCG)" if r is result.governing else "") for k, r in runs]
     _, names = recording.column(f"{prefix}/runs/deviation_m", "SeriesLines:names")
     assert names[0] == labels
     assert all(n is None for n in names[1:]), "the names are given once, in the first row"
