@@ -5,7 +5,9 @@ README's command, ``flighttest run CAMPAIGN -o OUT`` (two workers, report with P
 Rerun log and once with ``--no-rerun``, alternately ``--repeat`` times, each in a fresh process
 and run directory. Prints each run's wall time and its compute phase (``manifest.json``
 ``wall_s``: points, results table and, with the log, the parts), then the fastest of each mode
-and their ratio: ``plain_s=<s> rerun_s=<s> ratio=<rerun/plain>``.
+and their ratio, and the median of the ratios of each run to the plain run just before it (this
+machine's speed drifts by tens of per cent within minutes):
+``plain_s=<s> rerun_s=<s> ratio=<rerun/plain> median_pair_ratio=<r>``.
 
     .venv/bin/python benchmarks/bench_rerun_campaign.py [--repeat N] [--no-pdf]
 """
@@ -14,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -41,6 +44,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     extra = ["--no-pdf"] if args.no_pdf else []
     best = {"plain": float("inf"), "rerun": float("inf")}
+    pairs = []
     with tempfile.TemporaryDirectory() as tmp:
         campaign = Path(tmp) / "bench.yaml"
         campaign.write_text(CAMPAIGN)
@@ -53,7 +57,12 @@ def main(argv=None) -> int:
                 print(f"{mode}: {wall:.1f} s (compute phase {compute:.1f} s)" + (f", .rrd {size:.0f} MB" if size else ""),
                       flush=True)
                 best[mode] = min(best[mode], wall)
-    print(f"plain_s={best['plain']:.1f} rerun_s={best['rerun']:.1f} ratio={best['rerun'] / best['plain']:.3f}")
+                if mode == "plain":
+                    plain = wall
+                else:
+                    pairs.append(wall / plain)
+    print(f"plain_s={best['plain']:.1f} rerun_s={best['rerun']:.1f} ratio={best['rerun'] / best['plain']:.3f} "
+          f"median_pair_ratio={statistics.median(pairs):.3f}")
     return 0
 
 

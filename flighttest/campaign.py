@@ -584,7 +584,6 @@ def _resolve(kind: str, values: dict, where: dict, loc: tuple, aircraft: Aircraf
     """The physics conditions of one point, or the problems that prevent them."""
     problems = []
     point_line = line_of(root, loc)
-    source = ".".join(map(str, loc))
 
     def problem(key: str | None, message: str):
         origin = where.get(key, loc) if key else loc

@@ -1,7 +1,6 @@
 """The report end to end: HTML and PDF from a run directory, and `flighttest report` through the CLI."""
 
 import re
-from pathlib import Path
 
 import pytest
 

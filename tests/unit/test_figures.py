@@ -1,6 +1,5 @@
 """Report figures: deterministic SVG, the limit line, the controllable window, distinct outcome markers."""
 
-from pathlib import Path
 
 import pytest
 
