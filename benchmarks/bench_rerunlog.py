@@ -3,14 +3,14 @@
 Points are drawn evenly from the 1,000-point campaign of ``bench_campaign.py`` (the example
 four-engine aircraft over 10 weights x 5 CG positions x 5 pilot delays x 4 runway altitudes,
 critical engine). For each point: ``find_vmcg(..., keep_histories=True)`` (what the log needs);
-per batch of ``MAX_BATCH`` points, ``log_points`` of their results into one part file with the
-aircraft, as a worker does; at the end ``merge_parts`` of all the parts, whose time is shared
-over the points.
+per batch of ``MAX_BATCH`` points, ``save_points`` of their results into one part file and their
+records, as a worker does; at the end ``merge_parts`` of all the parts (which builds and encodes
+the Rerun columns), whose time is shared over the points.
 
 The same is done with ``keep_histories=False`` (only the governing run has a history). Prints,
-per mode, the runs and samples logged and, per point, ``worker_ms`` (``log_points``, in the
-workers), ``merge_ms`` (``merge_parts``, which encodes the ``.rrd``; ``flighttest run`` does it
-beside the report) and ``compute_ms`` (``find_vmcg``), with ``worker_ratio`` = worker/compute and
+per mode, the runs and samples logged and, per point, ``worker_ms`` (``save_points``, in the
+workers), ``merge_ms`` (``merge_parts``, which builds and encodes the ``.rrd``; ``flighttest run``
+does it beside the report) and ``compute_ms`` (``find_vmcg``), with ``worker_ratio`` = worker/compute and
 ``ratio`` = (worker + merge)/compute; the last line is the full search log, what a run logs.
 
     .venv/bin/python benchmarks/bench_rerunlog.py [--points N]
@@ -61,6 +61,7 @@ def measure(aircraft, points, keep_histories: bool) -> None:
     runs = samples = 0
     with tempfile.TemporaryDirectory() as tmp:
         out = RunDirectory.prepare(Path(tmp) / "run")
+        out.copy_inputs(ROOT / "campaigns" / "huang2011-table1.yaml", ROOT / "campaigns" / "aircraft" / "huang2011-4eng.yaml")
         batch = []
         for i, (mass, cg, t_pd, altitude) in enumerate(points):
             conditions = GroundConditions(mass=mass, cg=cg, t_pd=t_pd, altitude=altitude)
@@ -73,10 +74,10 @@ def measure(aircraft, points, keep_histories: bool) -> None:
             batch.append((record, result))
             if len(batch) == MAX_BATCH["vmcg"] or i == len(points) - 1:
                 start = time.perf_counter()
-                rerunlog.log_points(out.rerun / record["rerun_part"], "bench", batch, aircraft=aircraft)
+                rerunlog.save_points(out.rerun / record["rerun_part"], "bench", batch)
                 log += time.perf_counter() - start
-                for r, _ in batch:
-                    out.write_point(r)
+                for r, res in batch:
+                    out.write_point({**r, "vmcg": res.to_dict()})
                 batch = []
             histories = [r.history for r in result.runs if r.history is not None]
             if not histories and result.governing is not None:

@@ -1,9 +1,10 @@
 """Time histories of a campaign's simulated runs as one Rerun recording (``.rrd``).
 
 Only reads result objects (:mod:`flighttest.results`); nothing here feeds back into the physics.
-A worker writes each batch of points it ran to a part file of its own with :func:`log_points`;
-the run merges the parts into ``OUT/timehistories.rrd`` with :func:`merge_parts`, which also logs
-the V_MCA sweeps and builds the default blueprint (:func:`default_blueprint`).
+A worker writes the time histories of each batch of points it ran to a part file of its own with
+:func:`save_points`; :func:`merge_parts` logs them, the V_MCA sweeps and the failed points from the
+run's records into ``OUT/timehistories.rrd``, with the default blueprint
+(:func:`default_blueprint`). ``flighttest run`` merges beside the report, on the core it leaves idle.
 
 What logging costs is set by the number of component columns (each is a chunk column to build,
 encode and merge, about as costly as its values), not by the samples: series styles are given
@@ -62,15 +63,15 @@ import pyarrow as pa
 import rerun as rr
 import rerun.blueprint as rrb
 
-from .aircraft import Aircraft
-from .results import EngineFailureRun, TimeHistory, VmcaResult, VmcgResult
+from .aircraft import Aircraft, load_aircraft
+from .results import EngineFailureRun, RunSummary, TimeHistory, VmcaResult, VmcgResult
 
 __all__ = [
     "APPLICATION_ID",
     "RUN_SIGNALS",
     "SIGNALS",
     "default_blueprint",
-    "log_points",
+    "save_points",
     "merge_parts",
     "point_path",
 ]
@@ -366,14 +367,20 @@ class _Batch:
             meta[b"rerun:component_type"] = d.component_type.encode()
         self._add(entity, column.as_arrow_array(), meta)
 
-    def send(self, sink: rr.RecordingStream | _Part) -> None:
-        """Log the batch to a recording, or store it in a part file (nothing when it holds no component)."""
+    def send(self, sink: _Sink) -> None:
+        """Log the batch (nothing when it holds no component)."""
         if self.entities:
+            sink.entities.update(self.entities)
             batch = pa.RecordBatch.from_arrays(self.arrays, schema=pa.schema(self.fields))
-            if isinstance(sink, _Part):
-                sink.write(batch, self.timeline, list(self.entities))
-            else:
-                sink.send_record_batch(batch, index=[self.timeline] if self.timeline else None)
+            sink.recording.send_record_batch(batch, index=[self.timeline] if self.timeline else None)
+
+
+@dataclass
+class _Sink:
+    """The recording being written, and the entity paths logged to it (for the blueprint)."""
+
+    recording: rr.RecordingStream
+    entities: set[str]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -639,6 +646,13 @@ def _closest_attempt(runs: list[tuple[int, EngineFailureRun]]) -> EngineFailureR
     return runs[-1][1] if runs else None
 
 
+def _shown_run(result: VmcgResult) -> EngineFailureRun | None:
+    """The run drawn in color and in 3D: the governing one, else (control not demonstrable) the closest attempt."""
+    if result.governing is not None and result.governing.history is not None:
+        return result.governing
+    return _closest_attempt([(k, run) for k, run in enumerate(result.runs) if run.history is not None])
+
+
 def _governing_index(result: VmcgResult) -> int | None:
     """Place of the governing run in the search (the search may have re-run it with a history)."""
     if result.governing is None:
@@ -649,14 +663,13 @@ def _governing_index(result: VmcgResult) -> int | None:
     return next((k for k, run in enumerate(result.runs) if run.summary.V_ef == result.governing.summary.V_ef), None)
 
 
-def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) -> None:
+def _log_vmcg(sink: _Sink, record: dict, result: VmcgResult, aircraft: Aircraft | None) -> None:
     prefix = point_path(record["point_id"])
     static = _Batch()
     governing_index = _governing_index(result)
-    governing = result.governing if result.governing is not None and result.governing.history is not None else None
     runs = [(k, run) for k, run in enumerate(result.runs) if run.history is not None]
-    shown = governing if governing is not None else _closest_attempt(runs)
-    if governing is not None:
+    shown = _shown_run(result)
+    if shown is not None and shown is result.governing:
         shown_step, shown_as = governing_index, "governing"
     else:
         shown_step, shown_as = next((k for k, run in runs if run is shown), None), "closest"
@@ -665,14 +678,14 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
         grid = max(times, key=len)  # the runs share the grid of the longest one
         batch = _Batch(SIM_TIME, duration=grid)
         _log_runs(batch, prefix, runs, grid, shown_step, shown_as)
-        batch.send(rec)
+        batch.send(sink)
     if shown is not None:
         batch = _Batch(SIM_TIME, duration=shown.history.t)
         _log_shown(batch, f"{prefix}/{shown_as}", shown.history, result.deviation_limit)
         _log_pose(batch, prefix, shown.history)
-        batch.send(rec)
+        batch.send(sink)
     if result.runs:
-        _log_search(prefix, result, governing_index).send(rec)
+        _log_search(prefix, result, governing_index).send(sink)
     airframe = None
     if aircraft is not None and aircraft.gear is not None:
         cg_percent = record.get("conditions", {}).get("cg_mac_percent")
@@ -681,7 +694,7 @@ def _log_vmcg(rec, record: dict, result: VmcgResult, aircraft: Aircraft | None) 
     _log_world(static, prefix, result, shown, airframe)
     static.archetype(f"{prefix}/summary", rr.TextDocument, 1, text=[_summary_vmcg(record, result, shown)],
                      media_type=[rr.MediaType.MARKDOWN])
-    static.send(rec)
+    static.send(sink)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -702,7 +715,7 @@ def _vmca_group(record: dict) -> tuple[str, str]:
     return f"/vmca/{rr.escape_entity_path_part(description)}", description
 
 
-def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]], describe: bool) -> None:
+def _log_vmca(sink: _Sink, entries: list[tuple[dict, VmcaResult]], describe: bool) -> None:
     """One sweep over weight: speeds, control angles and the branch, on ``weight_kg``; the series
     names carry the sweep's conditions if ``describe`` (when several sweeps share the plots)."""
     group, description = _vmca_group(entries[0][0])
@@ -727,7 +740,7 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]], describe: bool) -> No
     levels = [rr.TextLogLevel.INFO if r.status == "ok" else rr.TextLogLevel.WARN for _, r in entries]
     for column in rr.TextLog.columns(text=text, level=levels):
         batch.component(f"{group}/log", column)
-    batch.send(rec)
+    batch.send(sink)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -735,62 +748,47 @@ def _log_vmca(rec, entries: list[tuple[dict, VmcaResult]], describe: bool) -> No
 # ---------------------------------------------------------------------------------------------
 
 
-class _Part:
-    """A part file: the record batches a worker would send to Rerun, stored instead of sent.
-
-    Each record batch is two Arrow IPC messages, its schema and its data, each behind its length
-    (8 bytes, little endian); the schema's metadata holds the run id, the index (timeline) to send it on and the entity paths it
-    holds (one point's). Encoding the chunks to ``.rrd`` happens once, in :func:`merge_parts`:
-    parts written as ``.rrd`` would encode every chunk twice and decode it once, and that, not
-    building the columns, is most of what logging costs.
-    """
-
-    def __init__(self, file, run_id: str):
-        self._file, self._run_id = file, run_id.encode()
-
-    def write(self, batch: pa.RecordBatch, index: str | None, entities: list[str]) -> None:
-        """Store ``batch`` of ``entities``, to be sent on timeline ``index`` (None: static)."""
-        meta = {_RUN_ID: self._run_id, _INDEX: (index or "").encode(), _ENTITIES: "\n".join(entities).encode()}
-        for message in (batch.schema.with_metadata(meta).serialize(), batch.serialize()):
-            self._file.write(message.size.to_bytes(8, "little"))
-            self._file.write(message)
+def _framed(file, *messages: pa.Buffer) -> None:
+    for message in messages:
+        file.write(message.size.to_bytes(8, "little"))
+        file.write(message)
 
 
-_RUN_ID, _INDEX, _ENTITIES = b"flighttest:run_id", b"flighttest:index", b"flighttest:entities"
-
-
-def _read_part(path: Path) -> Iterator[tuple[pa.Schema, pa.Buffer]]:
-    """The record batches of a part file (:class:`_Part`): each one's schema, and its message to
-    read with :func:`pyarrow.ipc.read_record_batch`."""
+def _read_part(path: Path) -> Iterator[pa.RecordBatch]:
+    """The tables of a part file (:func:`save_points`), with their schema metadata."""
     with pa.memory_map(str(path)) as source:
         while source.tell() < source.size():
             schema = pa.ipc.read_schema(source.read_buffer(int.from_bytes(source.read(8), "little")))
-            yield schema, source.read_buffer(int.from_bytes(source.read(8), "little"))
+            yield pa.ipc.read_record_batch(source.read_buffer(int.from_bytes(source.read(8), "little")), schema)
 
 
-def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]], *,
-               aircraft: Aircraft | None = None) -> Path:
-    """Write the V_MCG points of a batch to one part file, for :func:`merge_parts`.
+_RUN_ID, _POINT_ID, _RUNS, _ENGINES = b"flighttest:run_id", b"flighttest:point_id", b"flighttest:runs", b"flighttest:engines"
+#: TimeHistory fields stored in a part, one column each (``thrust`` as a column per engine).
+_STORED = ("t", "x", "y", "y_main_gear", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a", "delta_e",
+           "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
 
-    A worker writes each of its batches to a part of its own with this: the Rerun columns of its
-    points, ready to send (:class:`_Part`). V_MCA points are not written here: a sweep over weight
-    spans batches, and :func:`merge_parts` logs it whole from the point records.
+
+def save_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]]) -> Path:
+    """Write what the Rerun log of a batch of V_MCG points needs to one part file, for :func:`merge_parts`.
+
+    A worker writes each of its batches to a part of its own with this: the time histories of every
+    run of each search, one Arrow table per point with its runs one after the other (two IPC
+    messages, schema and data, behind their lengths; the schema metadata names the point, its runs
+    with their lengths, and the run id). The run shown in color
+    (:func:`_shown_run`) is kept at every step, the others at the samples ``runs/`` logs (and their
+    last one). The Rerun columns are built and encoded in :func:`merge_parts`, which runs beside the
+    report: on this workload building them costs about half as much as the physics, and the workers
+    are what the run waits for.
 
     Parameters
     ----------
     path : str or pathlib.Path
         File to write (``OUT/rerun/part-<session>-<batch>.ftpart``); replaced if it exists.
     run_id : str
-        Recording id, the same for every part of a run; the merge checks it.
+        Id of the run; the merge checks it.
     items : sequence of (dict, VmcgResult or VmcaResult or None)
-        ``(record, result)`` per point: ``record`` is the point's plain-data record (``point_id``,
-        ``kind``, ``label``, ``conditions`` with SI values and the unit in the key, as in
-        ``points/<id>.json``); ``result`` a :class:`~flighttest.results.VmcgResult` (runs with their
-        histories where kept), a :class:`~flighttest.results.VmcaResult` (skipped), or None for a
-        point that failed (only its summary is written).
-    aircraft : flighttest.aircraft.Aircraft, optional
-        The campaign's aircraft. Its geometry draws the airplane body and the main-gear tracks in
-        the 3D view; without it the view shows the runway and the CG paths only.
+        ``(record, result)`` per point, ``record`` the point's record (``point_id`` is what is read).
+        V_MCA results and None (a failed point) add nothing: the merge logs them from their records.
 
     Returns
     -------
@@ -800,40 +798,83 @@ def log_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as file:
-        part = _Part(file, run_id)
         for record, result in items:
             if isinstance(result, VmcgResult):
-                _log_vmcg(part, record, result, aircraft)
-            elif result is None:
-                text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
-                        f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
-                static = _Batch()
-                static.archetype(f"{point_path(record['point_id'])}/summary", rr.TextDocument, 1, text=[text],
-                                 media_type=[rr.MediaType.MARKDOWN])
-                static.send(part)
-            elif not isinstance(result, VmcaResult):
+                shown = _shown_run(result)
+                stored = [(str(k), run) for k, run in enumerate(result.runs) if run.history is not None]
+                if result.governing is not None and result.governing.history is not None \
+                        and all(run is not result.governing for _, run in stored):
+                    stored.append(("governing", result.governing))  # re-run with a history after the search
+                if not stored:
+                    continue
+                # one table per point, its runs one after the other (a table per run costs 10 times more)
+                keep = [slice(None) if run is shown else np.union1d(search_samples(run.history), [len(run.history.t) - 1])
+                        for _, run in stored]
+                engines = stored[0][1].history.engine_names
+                columns = [np.concatenate([np.asarray(getattr(run.history, name))[i] for (_, run), i in zip(stored, keep)])
+                           for name in _STORED]
+                thrust = np.concatenate([np.asarray(run.history.thrust)[i] for (_, run), i in zip(stored, keep)])
+                table = pa.RecordBatch.from_arrays([pa.array(c) for c in columns + list(thrust.T)],
+                                                   names=list(_STORED) + [f"thrust_{e}" for e in engines])
+                runs = ",".join(f"{key}:{len(run.history.t[i])}" for (key, run), i in zip(stored, keep))
+                meta = {_RUN_ID: run_id.encode(), _POINT_ID: record["point_id"].encode(), _RUNS: runs.encode(),
+                        _ENGINES: "\n".join(engines).encode()}
+                _framed(file, table.schema.with_metadata(meta).serialize(), table.serialize())
+            elif result is not None and not isinstance(result, VmcaResult):
                 raise TypeError(f"point {record['point_id']}: cannot log a {type(result).__name__}")
     return path
 
 
-def _point_of(entity_path: str) -> str | None:
-    """Escaped id of the point an entity path belongs to (``/points/<id>/...``), else None."""
-    m = _POINT.match(entity_path)
-    return m.group(1) if m else None
+def _histories(table: pa.RecordBatch) -> dict[str, TimeHistory]:
+    """The TimeHistory of each run in a point's table of a part, by run key (its index, or ``governing``)."""
+    meta = table.schema.metadata
+    engines = tuple(meta[_ENGINES].decode().split("\n"))
+    keys, lengths = zip(*(item.rsplit(":", 1) for item in meta[_RUNS].decode().split(",")))
+    bounds = np.cumsum([0, *map(int, lengths)])
+    fields = {name: table.column(name).to_numpy() for name in _STORED}
+    thrust = np.column_stack([table.column(f"thrust_{e}").to_numpy() for e in engines])
+    return {key: TimeHistory(**{name: v[a:b] for name, v in fields.items()}, thrust=thrust[a:b], engine_names=engines)
+            for key, a, b in zip(keys, bounds[:-1], bounds[1:])}
+
+
+def _vmcg_result(stored: dict, histories: Mapping[str, TimeHistory]) -> VmcgResult:
+    """A point's VmcgResult from its record (``vmcg``) and the histories of its part."""
+    runs = tuple(EngineFailureRun(RunSummary(**summary), histories.get(str(k)))
+                 for k, summary in enumerate(stored["runs"]))
+    governing = None
+    if stored["governing"] is not None:
+        summary = RunSummary(**stored["governing"])
+        governing = (EngineFailureRun(summary, histories["governing"]) if "governing" in histories else
+                     next((run for run in runs if run.summary == summary), EngineFailureRun(summary)))
+    best = stored["best_d_max"]
+    return VmcgResult(stored["status"], stored["V_mcg"], stored["failed_engine"], stored["deviation_limit"],
+                      stored["d_max"], math.inf if best is None else best,
+                      tuple(stored["window"]) if stored["window"] else None, runs, governing,
+                      reason=stored["reason"], tolerance=stored["tolerance"])
+
+
+def _log_failed(sink: _Sink, record: dict) -> None:
+    text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
+            f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
+    static = _Batch()
+    static.archetype(f"{point_path(record['point_id'])}/summary", rr.TextDocument, 1, text=[text],
+                     media_type=[rr.MediaType.MARKDOWN])
+    static.send(sink)
 
 
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
-    """Write ``OUT/timehistories.rrd`` from the run's parts, with its V_MCA sweeps and blueprint.
+    """Write ``OUT/timehistories.rrd``: every point of the run, its V_MCA sweeps and the blueprint.
 
-    The point records ``OUT/points/<point_id>.json`` say what goes in: each record names the part
-    that holds its point's log (``rerun_part``), so a point computed again on ``--resume`` is taken
-    from its new part only, and a part no record names is left out. V_MCA points are logged here
-    from their records, one sweep over weight per set of other conditions. The blueprint names
-    each point's tab by its label.
+    The point records ``OUT/points/<point_id>.json`` say what goes in: each V_MCG record names the
+    part that holds its runs' histories (``rerun_part``), so a point computed again on
+    ``--resume`` is taken from its new part only, and a part no record names is left out. V_MCA
+    points are logged from their records, one sweep over weight per set of other conditions, and
+    failed points as their summary. The aircraft (``OUT/aircraft.yaml``, if there) draws the
+    airplane in the 3D views. The blueprint names each point's tab by its label.
 
     Parts are read in sorted file-name order, so the same parts always give the same file. The
     file is written next to its final name and moved into place, so a reader never sees a
-    half-written file (nor a stale one: a failed merge leaves none). With nothing to log the recording holds only a note saying so (``/summary``).
+    half-written file (nor a stale one: a failed merge leaves none).
 
     Parameters
     ----------
@@ -854,45 +895,49 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
     """
     out_dir = Path(out_dir)
     records = [json.loads(f.read_text()) for f in sorted((out_dir / "points").glob("*.json"))]
-    members: dict[str, set[str]] = {}  # part file name -> escaped ids of the points it gives
+    members: dict[str, list[dict]] = {}  # part file name -> the records that name it
     for record in records:
         if record.get("rerun_part"):
-            members.setdefault(record["rerun_part"], set()).add(rr.escape_entity_path_part(record["point_id"]))
+            members.setdefault(record["rerun_part"], []).append(record)
     groups: dict[str, list] = {}
     for record in records:
         if record.get("vmca"):
             groups.setdefault(_vmca_group(record)[0], []).append((record, VmcaResult(**record["vmca"])))
-    entity_paths = {f"{group}/speeds_mps" for group in groups}
+    aircraft_file = out_dir / "aircraft.yaml"
+    aircraft = load_aircraft(aircraft_file) if aircraft_file.is_file() else None
     final = out_dir / "timehistories.rrd"
     tmp = final.with_name(final.name + ".tmp")
     rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
     rec.save(tmp)
+    sink = _Sink(rec, set())
     try:
         for name in sorted(members):
-            found = set()
-            for schema, message in _read_part(out_dir / "rerun" / name):
-                meta = schema.metadata
+            wanted = {record["point_id"] for record in members[name]}
+            histories: dict[str, dict[str, TimeHistory]] = {}
+            for table in _read_part(out_dir / "rerun" / name):
+                meta = table.schema.metadata
                 if meta.get(_RUN_ID) != run_id.encode():
                     raise ValueError(f"{out_dir / 'rerun' / name}: written for run "
                                      f"{meta.get(_RUN_ID, b'').decode()!r}, not {run_id!r}")
-                entities = meta[_ENTITIES].decode().split("\n")
-                if (point := _point_of(entities[0])) in members[name]:  # a record batch holds one point
-                    found.add(point)
-                    entity_paths.update(entities)
-                    index = meta[_INDEX].decode()
-                    batch = pa.ipc.read_record_batch(message, schema.remove_metadata())
-                    rec.send_record_batch(batch, index=[index] if index else None)
-            if missing := members[name] - found:
-                raise ValueError(f"{out_dir / 'rerun' / name}: holds no log of point {', '.join(sorted(missing))}, "
-                                 "which its record says it does")
+                if (point_id := meta[_POINT_ID].decode()) in wanted:
+                    histories[point_id] = _histories(table)
+            for record in members[name]:
+                if record.get("vmcg"):
+                    if record["vmcg"]["runs"] and record["point_id"] not in histories:
+                        raise ValueError(f"{out_dir / 'rerun' / name}: holds no log of point {record['point_id']}, "
+                                         "which its record says it does")
+                    result = _vmcg_result(record["vmcg"], histories.get(record["point_id"], {}))
+                    _log_vmcg(sink, record, result, aircraft)
+                else:
+                    _log_failed(sink, record)
         for group in sorted(groups):
-            _log_vmca(rec, groups[group], describe=len(groups) > 1)
-        if not entity_paths:
+            _log_vmca(sink, groups[group], describe=len(groups) > 1)
+        if not sink.entities:
             empty = _Batch()
             empty.archetype("/summary", rr.TextDocument, 1, text=["No point of this run was logged."])
-            empty.send(rec)
+            empty.send(sink)
         labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
-        rec.send_blueprint(default_blueprint(entity_paths, labels), make_active=False, make_default=True)
+        rec.send_blueprint(default_blueprint(sink.entities, labels), make_active=False, make_default=True)
     except BaseException:
         rec.disconnect()
         tmp.unlink(missing_ok=True)

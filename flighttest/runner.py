@@ -222,9 +222,10 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
     Parameters
     ----------
     rerun_log : (str, str), optional
-        ``(run id, part file name)``: log the batch to Rerun in ``OUT/rerun/<part>``. The batch's
+        ``(run id, part file name)``: write what the Rerun log needs of the batch (the runs' time
+        histories, :func:`flighttest.rerunlog.save_points`) to ``OUT/rerun/<part>``. The batch's
         points are then stored together once their part is written, so that a stored point always
-        has its log (one file per batch: a file per point costs more than the logging itself).
+        has its log (one file per batch: a file per point costs more than the writing itself).
 
     Returns
     -------
@@ -247,7 +248,7 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
             evaluations.append(evaluation)
         done.append({"record": record, "seconds": seconds})
     if rerun_log is not None:
-        from .rerunlog import log_points
+        from .rerunlog import save_points
 
         # V_MCA points are logged by the merge from their records (a sweep spans batches)
         logged = [(item["record"], evaluation.result if evaluation else None) for item, evaluation in zip(done, evaluations)
@@ -257,7 +258,7 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
             tmp = part.with_name(f".{part.name}.tmp")
             for record, _ in logged:
                 record["rerun_part"] = part.name
-            log_points(tmp, rerun_log[0], logged, aircraft=aircraft)
+            save_points(tmp, rerun_log[0], logged)
             os.replace(tmp, part)
         for item, evaluation in zip(done, evaluations):
             run.write_point(item["record"], evaluation.history_frame() if evaluation else None)

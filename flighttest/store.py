@@ -5,7 +5,7 @@ Layout (``docs/contracts.md``)::
     OUT/
       points/<point_id>.json        one record per finished point, written atomically
       histories/<point_id>.parquet  governing engine-failure run of each vmcg point
-      rerun/part-<session>-<batch>.ftpart  Rerun columns of each batch, merged into timehistories.rrd
+      rerun/part-<session>-<batch>.ftpart  time histories of each batch, logged into timehistories.rrd
       results.csv, results.parquet  one row per point, sorted by point_id, deterministic
       manifest.json                 command line, hashes, versions, timings
       campaign.yaml, aircraft.yaml  copies of the inputs as run

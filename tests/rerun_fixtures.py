@@ -175,9 +175,9 @@ def campaign_items() -> list[tuple[dict, object]]:
 
 
 def store_records(out, items, part: str) -> None:
-    """Point records of ``items`` in ``out/points/``, naming the Rerun part that holds their log, as
-    the runner stores them (V_MCA records name no part: they carry their result, from which the
-    merge logs the sweeps)."""
+    """Point records of ``items`` in ``out/points/``, as the runner stores them: V_MCG records carry
+    their result and name the part that holds their histories; V_MCA records carry their result,
+    from which the merge logs the sweeps, and name no part."""
     import json
     from pathlib import Path
 
@@ -185,21 +185,28 @@ def store_records(out, items, part: str) -> None:
     points.mkdir(parents=True, exist_ok=True)
     for record, result in items:
         vmca = isinstance(result, VmcaResult)
-        stored = {**record, "rerun_part": None if vmca else part, "vmca": result.to_dict() if vmca else None}
+        stored = {**record, "rerun_part": None if vmca else part, "vmca": result.to_dict() if vmca else None,
+                  "vmcg": result.to_dict() if isinstance(result, VmcgResult) else None}
         (points / f"{record['point_id']}.json").write_text(json.dumps(stored))
 
 
-def write_run(out, items, *, run_id: str = "run-1", parts: int = 1, aircraft: Aircraft | bool | None = None):
-    """Log ``items`` split over ``parts`` part files with their records, as workers would; merge them.
-
-    ``aircraft`` defaults to the synthetic one; False logs without an aircraft."""
+def write_run(out, items, *, run_id: str = "run-1", parts: int = 1, aircraft=True):
+    """Write ``items`` over ``parts`` part files with their records and the aircraft file, as a run
+    does; merge them. ``aircraft``: True for the synthetic one, False for none, or an aircraft file."""
     from pathlib import Path
+
+    import yaml
 
     from flighttest import rerunlog
 
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    if aircraft is True:
+        (out / "aircraft.yaml").write_text(yaml.safe_dump(AIRCRAFT_DATA))
+    elif aircraft:
+        (out / "aircraft.yaml").write_bytes(Path(aircraft).read_bytes())
     for k in range(parts):
         name = f"part-{k:03d}.ftpart"
-        rerunlog.log_points(Path(out) / "rerun" / name, run_id, items[k::parts],
-                            aircraft=globals()["aircraft"]() if aircraft is None else aircraft or None)
+        rerunlog.save_points(out / "rerun" / name, run_id, items[k::parts])
         store_records(out, items[k::parts], name)
     return rerunlog.merge_parts(out, run_id)

@@ -119,7 +119,7 @@ def test_run_huang_table1(tmp_path, capsys):
     record_file = out / "points" / f"{results['point_id'][0]}.json"
     record = json.loads(record_file.read_text())
     (out / "rerun" / record["rerun_part"]).rename(out / "rerun" / "part-999-00000.ftpart")
-    rerunlog.log_points(out / "rerun" / record["rerun_part"], record["point_id"], [])
+    rerunlog.save_points(out / "rerun" / record["rerun_part"], record["point_id"], [])
     (out / "timehistories.rrd").unlink()
     assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--no-pdf", "--resume"]) == 1
     captured = capsys.readouterr()

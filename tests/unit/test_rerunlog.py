@@ -299,7 +299,7 @@ def test_failed_point_gets_a_summary(tmp_path):
 
 def test_unknown_result_is_refused(tmp_path):
     with pytest.raises(TypeError, match="p1: cannot log a dict"):
-        rerunlog.log_points(tmp_path / "part-0.ftpart", "r", [(fx.vmcg_record("p1"), {})])
+        rerunlog.save_points(tmp_path / "part-0.ftpart", "r", [(fx.vmcg_record("p1"), {})])
 
 
 def test_without_aircraft_no_body_but_cg_paths(tmp_path):
@@ -367,13 +367,13 @@ def test_merge_takes_each_point_from_the_part_its_record_names(tmp_path):
     """After --resume a point computed again is in an old part and a new one: only the new counts;
     the old part's other points stay; a part no record names is left out."""
     items = fx.campaign_items()[:3]
-    rerunlog.log_points(tmp_path / "rerun" / "part-000-00000.ftpart", "run-1", items, aircraft=fx.aircraft())
+    rerunlog.save_points(tmp_path / "rerun" / "part-000-00000.ftpart", "run-1", items)
     fx.store_records(tmp_path, items, "part-000-00000.ftpart")
     again = (items[0][0], fx.vmcg_result(keep_histories=False))  # the same point, computed again
     again = (again[0], dataclasses.replace(again[1], governing=fx.run(52.5, 3.0, "recovered")))
-    rerunlog.log_points(tmp_path / "rerun" / "part-001-00000.ftpart", "run-1", [again], aircraft=fx.aircraft())
+    rerunlog.save_points(tmp_path / "rerun" / "part-001-00000.ftpart", "run-1", [again])
     fx.store_records(tmp_path, [again], "part-001-00000.ftpart")
-    rerunlog.log_points(tmp_path / "rerun" / "part-001-00001.ftpart", "run-1", [(fx.vmcg_record("p9"), fx.vmcg_result())])
+    rerunlog.save_points(tmp_path / "rerun" / "part-001-00001.ftpart", "run-1", [(fx.vmcg_record("p9"), fx.vmcg_result())])
     merged = Recording(rerunlog.merge_parts(tmp_path, "run-1"))
     _, deviation = merged.scalars("/points/p001/governing/deviation_m")
     np.testing.assert_array_equal(deviation[:, 0], again[1].governing.history.y)
@@ -384,8 +384,8 @@ def test_merge_takes_each_point_from_the_part_its_record_names(tmp_path):
 
 def test_merge_rejects_a_part_of_another_run(tmp_path):
     items = fx.campaign_items()
-    rerunlog.log_points(tmp_path / "rerun" / "part-a.ftpart", "run-1", items[:1])
-    rerunlog.log_points(tmp_path / "rerun" / "part-b.ftpart", "run-2", items[1:2])
+    rerunlog.save_points(tmp_path / "rerun" / "part-a.ftpart", "run-1", items[:1])
+    rerunlog.save_points(tmp_path / "rerun" / "part-b.ftpart", "run-2", items[1:2])
     fx.store_records(tmp_path, items[:1], "part-a.ftpart")
     fx.store_records(tmp_path, items[1:2], "part-b.ftpart")
     with pytest.raises(ValueError, match="part-b.ftpart: written for run 'run-2', not 'run-1'"):
@@ -417,7 +417,7 @@ def real(tmp_path_factory):
     record = {"point_id": "real", "kind": "vmcg", "status": result.status, "label": "t_pd 1.5 s",
               "conditions": {"weight_kg": 54000.0, "cg_mac_percent": 25.0, "t_pd_s": 1.5}}
     out = tmp_path_factory.mktemp("real")
-    return Recording(fx.write_run(out, [(record, result)], run_id="real", aircraft=aircraft)), result
+    return Recording(fx.write_run(out, [(record, result)], run_id="real", aircraft=EXAMPLE)), result
 
 
 def test_real_search_reads_back_equal(real):
