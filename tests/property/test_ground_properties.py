@@ -50,10 +50,16 @@ def test_a_longer_delay_never_lowers_vmcg(mass, cg, t_pd, extra):
 
 @settings(max_examples=15, deadline=None)
 @given(mass=masses, cg=cgs, t_pd=delays, V_ef=speeds)
+@example(mass=44000.0, cg=0.375, t_pd=2.390625, V_ef=48.0)  # ends 23 m off the centerline, skidding at 12.5 deg
 def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, cg, t_pd, V_ef):
+    """The operating engines keep accelerating the airplane while its tires roll (path sideslip
+    under 5 deg). A skidding airplane may stop: at 12.5 deg the tires' side force has a component
+    of about F_y sin(beta_k) against the path (50 kN in the example, as much as the net thrust)."""
     run = simulate_engine_failure(AIRCRAFT, GroundConditions(mass=mass, cg=cg, t_pd=t_pd), V_ef,
                                   failed_engine="right_outboard")
     h = run.history
     assert np.all(h.y >= -1e-9), "a right failure never takes the CG left of the centerline before parallel"
-    assert np.all(np.diff(h.V) > 0), "the operating engines keep accelerating the airplane"
+    rolling = np.abs(h.beta_k[1:]) < np.radians(5.0)
+    assert np.all(np.diff(h.V)[rolling] > 0), "the operating engines keep accelerating the airplane"
+    assert h.V[-1] > h.V[0]
     assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-9)
