@@ -6,8 +6,8 @@ A worker writes the time histories of each batch of points it ran to a part file
 run's records into ``OUT/timehistories.rrd``, with the default blueprint
 (:func:`default_blueprint`). ``flighttest run`` merges beside the report, on the core it leaves idle.
 
-What logging costs is set by the number of component columns (each is a chunk column to build,
-encode and merge, about as costly as its values), not by the samples: series styles are given
+What logging costs is set by the number of component columns (each is a chunk column to build
+and encode, about as costly as its values), not by the samples: series styles are given
 only where the blueprint's view defaults cannot give them, and all series of a panel share one
 entity.
 
