@@ -53,7 +53,7 @@ import math
 import os
 import re
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Callable
@@ -188,7 +188,7 @@ def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]]:
     example row is the value of the constant components (view coordinates, fill mode, labels off).
     """
     out = {}
-    for archetype, fields in (
+    for archetype, example in (
         (rr.Scalars, {"scalars": [0.0]}),
         (rr.SeriesLines, {"names": ["a"], "colors": [0], "widths": [1.0]}),
         (rr.LineStrips3D, {"strips": [[[0, 0, 0], [1, 1, 1]]], "colors": [0], "radii": [1.0], "labels": ["a"],
@@ -199,7 +199,7 @@ def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]]:
         (rr.ViewCoordinates, {"xyz": [rr.ViewCoordinates.FRD]}),
         (rr.TextLog, {"text": ["a"], "level": [rr.TextLogLevel.INFO]}),
     ):
-        for column in archetype.columns(**fields).partition([1]):
+        for column in archetype.columns(**example).partition([1]):
             d = column.component_descriptor()
             meta = {b"rerun:archetype": d.archetype.encode(), b"rerun:component": d.component.encode(),
                     b"rerun:component_type": d.component_type.encode(), b"rerun:kind": b"data"}
@@ -351,10 +351,10 @@ class _Batch:
             self.column(entity, "Boxes3D:labels", pa.array(list(labels), pa.utf8()))
             self.column(entity, "Boxes3D:show_labels")
 
-    def archetype(self, entity: str, archetype, n: int, **fields) -> None:
-        """``n`` instances of ``archetype`` in one row (static batches), built by the SDK: ``fields``
+    def archetype(self, entity: str, archetype, n: int, **values) -> None:
+        """``n`` instances of ``archetype`` in one row (static batches), built by the SDK: ``values``
         hold ``n`` values each (for the rare components: text documents)."""
-        for column in archetype.columns(**fields).partition([n]):
+        for column in archetype.columns(**values).partition([n]):
             self.component(entity, column)
 
     def component(self, entity: str, column: rr.ComponentColumn) -> None:
@@ -737,9 +737,9 @@ def _log_vmca(sink: _Sink, entries: list[tuple[dict, VmcaResult]], describe: boo
             + (f"V_MCA {r.V_mca_cas:.2f} m/s CAS, {r.branch}, V_MCA/V_S {r.ratio_to_stall:.3f}"
                if r.status == "ok" else f"no solution: {r.reason}")
             for record, r in entries]
-    levels = [rr.TextLogLevel.INFO if r.status == "ok" else rr.TextLogLevel.WARN for _, r in entries]
-    for column in rr.TextLog.columns(text=text, level=levels):
-        batch.component(f"{group}/log", column)
+    batch.column(f"{group}/log", "TextLog:text", pa.array(text, pa.utf8()))
+    batch.column(f"{group}/log", "TextLog:level", pa.array(["INFO" if r.status == "ok" else "WARN" for _, r in entries],
+                                                          pa.utf8()))
     batch.send(sink)
 
 
@@ -764,8 +764,7 @@ def _read_part(path: Path) -> Iterator[pa.RecordBatch]:
 
 _RUN_ID, _POINT_ID, _RUNS, _ENGINES = b"flighttest:run_id", b"flighttest:point_id", b"flighttest:runs", b"flighttest:engines"
 #: TimeHistory fields stored in a part, one column each (``thrust`` as a column per engine).
-_STORED = ("t", "x", "y", "y_main_gear", "V", "V_cas", "psi", "chi", "beta_k", "r", "delta_r", "delta_a", "delta_e",
-           "N_main_left", "N_main_right", "N_nose", "Fy_main_left", "Fy_main_right", "Fy_nose")
+_STORED = tuple(f.name for f in fields(TimeHistory) if f.name not in ("thrust", "engine_names"))
 
 
 def save_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]]) -> Path:
@@ -831,9 +830,9 @@ def _histories(table: pa.RecordBatch) -> dict[str, TimeHistory]:
     engines = tuple(meta[_ENGINES].decode().split("\n"))
     keys, lengths = zip(*(item.rsplit(":", 1) for item in meta[_RUNS].decode().split(",")))
     bounds = np.cumsum([0, *map(int, lengths)])
-    fields = {name: table.column(name).to_numpy() for name in _STORED}
+    columns = {name: table.column(name).to_numpy() for name in _STORED}
     thrust = np.column_stack([table.column(f"thrust_{e}").to_numpy() for e in engines])
-    return {key: TimeHistory(**{name: v[a:b] for name, v in fields.items()}, thrust=thrust[a:b], engine_names=engines)
+    return {key: TimeHistory(**{name: v[a:b] for name, v in columns.items()}, thrust=thrust[a:b], engine_names=engines)
             for key, a, b in zip(keys, bounds[:-1], bounds[1:])}
 
 
