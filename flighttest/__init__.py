@@ -16,11 +16,28 @@ Python API (SI units: m, kg, s, N, rad; speeds are calibrated airspeeds unless n
 
 __version__ = "0.1.0"
 
-from .aircraft import Aircraft, load_aircraft  # noqa: E402
-from .campaign import Campaign, load_campaign  # noqa: E402
-from .conditions import AirConditions, GroundConditions  # noqa: E402
-from .errors import InputError  # noqa: E402
-from .runner import run_campaign  # noqa: E402
+# Top-level names are imported on first use (PEP 562), so that ``import flighttest.ground`` loads the
+# physics only, not the file loaders (pint), the runner (dask) or the report (jinja2, matplotlib).
+_LAZY = {
+    "Aircraft": "aircraft", "load_aircraft": "aircraft",
+    "Campaign": "campaign", "load_campaign": "campaign",
+    "AirConditions": "conditions", "GroundConditions": "conditions",
+    "InputError": "errors",
+    "run_campaign": "runner",
+}
 
-__all__ = ["Aircraft", "AirConditions", "Campaign", "GroundConditions", "InputError", "load_aircraft",
-           "load_campaign", "run_campaign", "__version__"]
+__all__ = sorted(_LAZY) + ["__version__"]
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module 'flighttest' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return __all__

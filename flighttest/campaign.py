@@ -71,6 +71,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationEr
 from . import __version__
 from .aircraft import Aircraft, load_aircraft
 from .atmosphere import isa
+from .columns import conditions_record
 from .conditions import AirConditions, GroundConditions
 from .constants import DEVIATION_LIMIT
 from .errors import InputError, Problem
@@ -351,32 +352,6 @@ class TestPoint:
     def conditions_record(self) -> dict[str, Any]:
         """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""
         return conditions_record(self.kind, self.conditions)
-
-
-def conditions_record(kind: str, c: GroundConditions | AirConditions) -> dict[str, Any]:
-    """Conditions of a point as a flat dict with units in the names (results columns)."""
-    record = {
-        "weight_kg": c.mass,
-        "altitude_m": c.altitude,
-        "delta_isa_K": c.delta_isa,
-        "temperature_K": float(isa(c.altitude, c.delta_isa).temperature),
-        "failed_engine_requested": c.failed_engine,
-    }
-    if kind == "vmcg":
-        record.update(
-            cg_mac_percent=c.cg * 100.0,
-            t_pd_s=c.t_pd,
-            wind_speed_mps=c.wind_speed,
-            wind_from_deg=math.degrees(c.wind_from),
-            rolling_friction=c.rolling_friction,
-            nose_wheel=c.nose_wheel,
-            rotation_speed_mps=c.rotation_speed,
-            deviation_limit_m=c.deviation_limit,
-            deviation_at=c.deviation_at,
-        )
-    else:
-        record.update(bank_deg=math.degrees(c.bank), thrust_N=c.thrust)
-    return record
 
 
 @dataclass(frozen=True)

@@ -30,30 +30,11 @@ import numpy as np
 import pandas as pd
 
 from .errors import InputError
-from .units import from_si
+from .columns import COLUMNS, RESULT_COLUMNS, result_row
 
 __all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
-
-#: Columns of results.csv / results.parquet, in order (DESIGN.md "results columns").
-#: SI with the unit in the name; angles in degrees, CG in % MAC, airspeeds also in knots.
-RESULT_COLUMNS: tuple[str, ...] = (
-    "point_id", "label", "kind", "status",
-    # conditions
-    "weight_kg", "cg_mac_percent", "altitude_m", "delta_isa_K", "temperature_K", "failed_engine_requested",
-    "t_pd_s", "wind_speed_mps", "wind_from_deg", "rolling_friction", "nose_wheel", "rotation_speed_mps",
-    "deviation_limit_m", "deviation_at", "bank_deg", "thrust_N",
-    # vmcg (CAS)
-    "vmcg_mps", "vmcg_kt", "vmcg_balance_mps", "vmcg_balance_kt", "beta_k_balance_deg", "d_max_m",
-    "d_max_main_gear_m", "window_low_mps", "window_high_mps", "failed_engine",
-    # vmca (TAS unless named cas)
-    "vmca_mps", "vmca_kt", "vmca_cas_mps", "vmca_cas_kt", "branch", "beta_deg", "rudder_deg", "aileron_deg",
-    "vstall_mps", "vstall_kt", "vmca_to_vstall", "meets_113_vsr", "asymmetric_thrust_N",
-    # why a point is not ok
-    "message",
-)
-
 
 def jsonable(value: Any) -> Any:
     """Plain JSON data: numpy scalars to Python, non-finite floats to None, tuples to lists."""
@@ -214,51 +195,6 @@ class RunDirectory:
         atomic_write(self.path / "aircraft.yaml", Path(aircraft_path).read_bytes())
 
 
-def _kt(x: float | None) -> float | None:
-    return None if x is None else from_si(x, "kt")
-
-
-def _deg(x: float | None) -> float | None:
-    return None if x is None else math.degrees(x)
-
-
-def result_row(record: dict) -> dict:
-    """One results-table row from a point record (``docs/contracts.md``)."""
-    row = {"point_id": record["point_id"], "label": record.get("label"), "kind": record["kind"],
-           "status": record["status"]}
-    row.update(record.get("conditions") or {})
-    vmcg, balance, vmca = record.get("vmcg"), record.get("balance"), record.get("vmca")
-    message = record.get("error")
-    if vmcg:
-        governing = vmcg.get("governing") or {}
-        window = vmcg.get("window") or (None, None)
-        row.update(
-            vmcg_mps=vmcg.get("V_mcg"), vmcg_kt=_kt(vmcg.get("V_mcg")), d_max_m=vmcg.get("d_max"),
-            d_max_main_gear_m=governing.get("d_max_main_gear"), window_low_mps=window[0],
-            window_high_mps=window[1], failed_engine=vmcg.get("failed_engine"),
-        )
-        message = message or vmcg.get("reason") or None
-    if balance:
-        row.update(vmcg_balance_mps=balance.get("V_mcg"), vmcg_balance_kt=_kt(balance.get("V_mcg")),
-                   beta_k_balance_deg=_deg(balance.get("beta_k")))
-    if vmca:
-        row.update(
-            vmca_mps=vmca.get("V_mca_tas"), vmca_kt=_kt(vmca.get("V_mca_tas")), vmca_cas_mps=vmca.get("V_mca_cas"),
-            vmca_cas_kt=_kt(vmca.get("V_mca_cas")), branch=vmca.get("branch"), beta_deg=_deg(vmca.get("beta")),
-            rudder_deg=_deg(vmca.get("delta_r")), aileron_deg=_deg(vmca.get("delta_a")),
-            vstall_mps=vmca.get("V_stall_tas"), vstall_kt=_kt(vmca.get("V_stall_tas")),
-            vmca_to_vstall=vmca.get("ratio_to_stall"), meets_113_vsr=vmca.get("meets_113_vsr"),
-            asymmetric_thrust_N=vmca.get("thrust"), failed_engine=vmca.get("failed_engine"),
-        )
-        message = message or vmca.get("reason") or None
-    row["message"] = message
-    return row
-
-
-_TEXT_COLUMNS = {"point_id", "label", "kind", "status", "failed_engine_requested", "nose_wheel", "deviation_at",
-                 "failed_engine", "branch", "message"}
-
-
 def results_frame(records: Iterable[dict]) -> pd.DataFrame:
     """The results table: one row per record, :data:`RESULT_COLUMNS`, sorted by point_id.
 
@@ -268,11 +204,12 @@ def results_frame(records: Iterable[dict]) -> pd.DataFrame:
     """
     rows = sorted((result_row(r) for r in records), key=lambda row: row["point_id"])
     frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
-    for column in RESULT_COLUMNS:
-        if column == "meets_113_vsr":
-            frame[column] = frame[column].astype("boolean")
-        elif column in _TEXT_COLUMNS:
-            frame[column] = frame[column].astype(object).where(frame[column].notna(), None)
+    for column in COLUMNS:
+        name = column.name
+        if column.dtype == "bool":
+            frame[name] = frame[name].astype("boolean")
+        elif column.dtype == "text":
+            frame[name] = frame[name].astype(object).where(frame[name].notna(), None)
         else:
-            frame[column] = pd.to_numeric(frame[column], errors="coerce").astype("float64")
+            frame[name] = pd.to_numeric(frame[name], errors="coerce").astype("float64")
     return frame

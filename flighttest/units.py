@@ -9,16 +9,26 @@ pint registry of the project and the conversion used by the file loaders::
     5.729...
 
 A bare number is accepted only where the quantity is dimensionless ("ratio").
+
+The exact conversion factors the code needs without pint (:data:`KNOT`, :data:`FOOT`,
+:data:`POUND`) are defined here and nowhere else. pint itself is imported on first use, so that the
+physics (``flighttest.ground``, ``flighttest.air``) never loads it.
 """
 
 from __future__ import annotations
 
 import functools
 import math
+from typing import TYPE_CHECKING
 
-import pint
+if TYPE_CHECKING:
+    import pint
 
-__all__ = ["DIMENSIONS", "UnitError", "registry", "to_si", "from_si"]
+__all__ = ["DIMENSIONS", "FOOT", "KNOT", "POUND", "UnitError", "registry", "to_si", "from_si"]
+
+KNOT = 1852.0 / 3600.0  #: one knot [m/s] (exact: 1852 m per hour)
+FOOT = 0.3048  #: one foot [m] (exact, international foot)
+POUND = 0.45359237  #: one pound mass [kg] (exact, avoirdupois)
 
 
 class UnitError(ValueError):
@@ -50,8 +60,10 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
 
 
 @functools.cache
-def registry() -> pint.UnitRegistry:
-    """The project's one unit registry (built on first use, ~0.3 s)."""
+def registry() -> "pint.UnitRegistry":
+    """The project's one unit registry (pint imported and the registry built on first use, ~0.4 s)."""
+    import pint
+
     return pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 
 

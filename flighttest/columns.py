@@ -1,0 +1,199 @@
+"""The one registry of condition and result columns.
+
+Every column of ``results.csv`` / ``results.parquet``, every condition of a point record, every
+column of ``flighttest check`` and every condition the report shows is a :class:`Column` of
+:data:`COLUMNS`, in this order. A column's ``name`` carries the unit of its stored value
+(``weight_kg``, ``t_pd_s``, ``vmcg_mps``): SI, except angles in degrees and the CG in % MAC.
+``display`` converts a stored value to the unit a person reads (knots, feet, degC, kN).
+
+This module is plain Python (no pint): the converters are the exact factors of :mod:`flighttest.units`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Literal
+
+from .atmosphere import isa
+from .units import FOOT, KNOT
+
+__all__ = ["Column", "COLUMNS", "CONDITIONS", "RESULT_COLUMNS", "column", "conditions_record", "result_row",
+           "display", "format_value"]
+
+Kind = Literal["vmcg", "vmca"]
+
+
+def _scale(factor: float, offset: float = 0.0) -> Callable[[float], float]:
+    return lambda x: x / factor + offset
+
+
+def _same(x: Any) -> Any:
+    return x
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column: what it holds, in which unit, and how it is shown."""
+
+    name: str  #: column / record key, with the stored unit in it, e.g. ``altitude_m``
+    label: str  #: heading for people, e.g. ``Pressure altitude``
+    unit: str  #: unit of the stored value (``""`` for text and pure numbers)
+    display_unit: str  #: unit shown in the report and by ``flighttest check``
+    digits: int  #: decimals shown
+    dtype: Literal["float", "text", "bool"] = "float"
+    #: stored value -> display value (identity when the display unit is the stored one)
+    to_display: Callable[[Any], Any] = _same
+    #: for a condition: the kinds of point that carry it, and how it is read from their conditions
+    kinds: tuple[Kind, ...] = ()
+    of_conditions: Callable[[Any], Any] | None = None
+    #: for a result: how it is read from a point record (``docs/contracts.md``)
+    of_record: Callable[[dict], Any] | None = None
+
+    @property
+    def is_condition(self) -> bool:
+        return self.of_conditions is not None
+
+
+def _deg(x: float | None) -> float | None:
+    return None if x is None else math.degrees(x)
+
+
+def _kt(x: float | None) -> float | None:
+    return None if x is None else x / KNOT
+
+
+def _part(record: dict, part: str) -> dict:
+    return record.get(part) or {}
+
+
+def _vmcg(key: str, convert: Callable = _same) -> Callable[[dict], Any]:
+    return lambda record: convert(_part(record, "vmcg").get(key))
+
+
+def _balance(key: str, convert: Callable = _same) -> Callable[[dict], Any]:
+    return lambda record: convert(_part(record, "balance").get(key))
+
+
+def _vmca(key: str, convert: Callable = _same) -> Callable[[dict], Any]:
+    return lambda record: convert(_part(record, "vmca").get(key))
+
+
+def _window(i: int) -> Callable[[dict], Any]:
+    return lambda record: (_part(record, "vmcg").get("window") or (None, None))[i]
+
+
+def _failed_engine(record: dict) -> Any:
+    return _part(record, "vmcg").get("failed_engine") or _part(record, "vmca").get("failed_engine")
+
+
+def _message(record: dict) -> Any:
+    return (record.get("error") or _part(record, "vmcg").get("reason") or _part(record, "vmca").get("reason")
+            or None)
+
+
+_BOTH: tuple[Kind, ...] = ("vmcg", "vmca")
+
+#: Every column, in the order of results.csv.
+COLUMNS: tuple[Column, ...] = (
+    Column("point_id", "Point", "", "", 0, "text", of_record=lambda r: r["point_id"]),
+    Column("label", "Label", "", "", 0, "text", of_record=lambda r: r.get("label")),
+    Column("kind", "Kind", "", "", 0, "text", of_record=lambda r: r["kind"]),
+    Column("status", "Status", "", "", 0, "text", of_record=lambda r: r["status"]),
+    # conditions
+    Column("weight_kg", "Weight", "kg", "kg", 0, kinds=_BOTH, of_conditions=lambda c: c.mass),
+    Column("cg_mac_percent", "CG", "% MAC", "% MAC", 1, kinds=("vmcg",), of_conditions=lambda c: c.cg * 100.0),
+    Column("altitude_m", "Pressure altitude", "m", "ft", 0, to_display=_scale(FOOT), kinds=_BOTH,
+           of_conditions=lambda c: c.altitude),
+    Column("delta_isa_K", "ISA deviation", "K", "K", 1, kinds=_BOTH, of_conditions=lambda c: c.delta_isa),
+    Column("temperature_K", "OAT", "K", "°C", 1, to_display=_scale(1.0, -273.15), kinds=_BOTH,
+           of_conditions=lambda c: float(isa(c.altitude, c.delta_isa).temperature)),
+    Column("failed_engine_requested", "Failed engine", "", "", 0, "text", kinds=_BOTH,
+           of_conditions=lambda c: c.failed_engine),
+    Column("t_pd_s", "t_pd", "s", "s", 2, kinds=("vmcg",), of_conditions=lambda c: c.t_pd),
+    Column("wind_speed_mps", "Wind", "m/s", "kt", 1, to_display=_scale(KNOT), kinds=("vmcg",),
+           of_conditions=lambda c: c.wind_speed),
+    Column("wind_from_deg", "Wind from", "deg", "deg", 0, kinds=("vmcg",),
+           of_conditions=lambda c: math.degrees(c.wind_from)),
+    Column("rolling_friction", "Rolling friction", "", "", 3, kinds=("vmcg",),
+           of_conditions=lambda c: c.rolling_friction),
+    Column("nose_wheel", "Nose wheel", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.nose_wheel),
+    Column("rotation_speed_mps", "V_R", "m/s", "kt", 1, to_display=_scale(KNOT), kinds=("vmcg",),
+           of_conditions=lambda c: c.rotation_speed),
+    Column("deviation_limit_m", "Deviation limit", "m", "m", 2, kinds=("vmcg",),
+           of_conditions=lambda c: c.deviation_limit),
+    Column("deviation_at", "Deviation at", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.deviation_at),
+    Column("bank_deg", "Bank", "deg", "deg", 1, kinds=("vmca",), of_conditions=lambda c: math.degrees(c.bank)),
+    Column("thrust_N", "Asymmetric thrust", "N", "kN", 1, to_display=_scale(1000.0), kinds=("vmca",),
+           of_conditions=lambda c: c.thrust),
+    # vmcg (CAS)
+    Column("vmcg_mps", "V_MCG", "m/s", "m/s", 1, of_record=_vmcg("V_mcg")),
+    Column("vmcg_kt", "V_MCG", "kt", "KCAS", 1, of_record=_vmcg("V_mcg", _kt)),
+    Column("vmcg_balance_mps", "V_MCG (balance)", "m/s", "m/s", 1, of_record=_balance("V_mcg")),
+    Column("vmcg_balance_kt", "V_MCG (balance)", "kt", "KCAS", 1, of_record=_balance("V_mcg", _kt)),
+    Column("beta_k_balance_deg", "beta_k (balance)", "deg", "deg", 1, of_record=_balance("beta_k", _deg)),
+    Column("d_max_m", "d_max", "m", "m", 2, of_record=_vmcg("d_max")),
+    Column("d_max_main_gear_m", "d_max (main gear)", "m", "m", 2,
+           of_record=lambda r: (_part(r, "vmcg").get("governing") or {}).get("d_max_main_gear")),
+    Column("window_low_mps", "Window low", "m/s", "m/s", 1, of_record=_window(0)),
+    Column("window_high_mps", "Window high", "m/s", "m/s", 1, of_record=_window(1)),
+    Column("failed_engine", "Failed engine", "", "", 0, "text", of_record=_failed_engine),
+    # vmca (TAS unless named cas)
+    Column("vmca_mps", "V_MCA (TAS)", "m/s", "m/s", 1, of_record=_vmca("V_mca_tas")),
+    Column("vmca_kt", "V_MCA (TAS)", "kt", "KTAS", 1, of_record=_vmca("V_mca_tas", _kt)),
+    Column("vmca_cas_mps", "V_MCA", "m/s", "m/s", 1, of_record=_vmca("V_mca_cas")),
+    Column("vmca_cas_kt", "V_MCA", "kt", "KCAS", 1, of_record=_vmca("V_mca_cas", _kt)),
+    Column("branch", "Branch", "", "", 0, "text", of_record=_vmca("branch")),
+    Column("beta_deg", "Sideslip", "deg", "deg", 1, of_record=_vmca("beta", _deg)),
+    Column("rudder_deg", "Rudder", "deg", "deg", 1, of_record=_vmca("delta_r", _deg)),
+    Column("aileron_deg", "Aileron", "deg", "deg", 1, of_record=_vmca("delta_a", _deg)),
+    Column("vstall_mps", "V_S (TAS)", "m/s", "m/s", 1, of_record=_vmca("V_stall_tas")),
+    Column("vstall_kt", "V_S (TAS)", "kt", "KTAS", 1, of_record=_vmca("V_stall_tas", _kt)),
+    Column("vmca_to_vstall", "V_MCA / V_S", "", "", 3, of_record=_vmca("ratio_to_stall")),
+    Column("meets_113_vsr", "V_MCA <= 1.13 V_SR", "", "", 0, "bool", of_record=_vmca("meets_113_vsr")),
+    Column("asymmetric_thrust_N", "Asymmetric thrust", "N", "kN", 1, to_display=_scale(1000.0),
+           of_record=_vmca("thrust")),
+    # why a point is not ok
+    Column("message", "Message", "", "", 0, "text", of_record=_message),
+)
+
+_BY_NAME = {c.name: c for c in COLUMNS}
+#: The condition columns, in results order.
+CONDITIONS: tuple[Column, ...] = tuple(c for c in COLUMNS if c.is_condition)
+#: Names of the results.csv columns, in order.
+RESULT_COLUMNS: tuple[str, ...] = tuple(c.name for c in COLUMNS)
+
+
+def column(name: str) -> Column | None:
+    """The registered column ``name``, or None for a key the registry does not know."""
+    return _BY_NAME.get(name)
+
+
+def conditions_record(kind: Kind, conditions: Any) -> dict[str, Any]:
+    """The conditions of a point of ``kind`` as a flat dict keyed by column name (stored units)."""
+    return {c.name: c.of_conditions(conditions) for c in CONDITIONS if kind in c.kinds}
+
+
+def result_row(record: dict) -> dict[str, Any]:
+    """One results-table row from a point record: every column, None where it does not apply."""
+    conditions = record.get("conditions") or {}
+    return {c.name: conditions.get(c.name) if c.is_condition else c.of_record(record) for c in COLUMNS}
+
+
+def display(name: str, value: Any) -> Any:
+    """A stored value in its column's display unit; numbers stay numbers, others pass through."""
+    col = _BY_NAME.get(name)
+    if col is None or value is None or isinstance(value, bool) or not isinstance(value, (int, float)):
+        return value
+    return col.to_display(value)
+
+
+def format_value(name: str, value: Any) -> str:
+    """A stored value as text in its display unit (``""`` for None or NaN), e.g. ``"120.5 kt"``."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    col = _BY_NAME.get(name)
+    if col is None or col.dtype != "float" or isinstance(value, bool):
+        return str(value)
+    text = f"{display(name, value):.{col.digits}f}"
+    return f"{text} {col.display_unit}" if col.display_unit else text
