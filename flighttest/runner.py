@@ -363,7 +363,7 @@ class RunOutcome:
     """What a run produced."""
 
     run: RunDirectory
-    records: list[dict]  #: every point of the campaign, sorted by point_id
+    records: list[dict]  #: every point of the campaign, in campaign order
     computed: list[str]  #: ids computed in this run
     reused: list[str]  #: ids taken from an earlier run (``resume``)
     timings: dict[str, float] = field(default_factory=dict)  #: evaluation time per computed point [s]
@@ -467,7 +467,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
             "aircraft": {"path": str(campaign.aircraft_path), "sha256": campaign.aircraft_sha256,
                          "name": campaign.aircraft.name},
             "versions": _versions(),
-            "input_hashes": {p.point_id: p.input_hash for p in sorted(campaign.points, key=lambda p: p.point_id)},
+            "input_hashes": {p.point_id: p.input_hash for p in campaign.points},  # campaign order
             "runs": list((previous or {}).get("runs", [])),
         }
         batches = make_batches(todo, executor.workers, batch_size)
@@ -491,7 +491,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                     records[item["record"]["point_id"]] = item["record"]
                     timings[item["record"]["point_id"]] = item["seconds"]
                 progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
-    ordered = [records[p.point_id] for p in sorted(campaign.points, key=lambda p: p.point_id)]
+    ordered = [records[p.point_id] for p in campaign.points]
     run.write_results(ordered)
     merging = None
     if rerun:

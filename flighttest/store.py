@@ -6,7 +6,7 @@ Layout (``docs/contracts.md``)::
       points/<point_id>.json        one record per finished point, written atomically
       histories/<point_id>.parquet  governing engine-failure run of each vmcg point
       rerun/part-<session>-<batch>.ftpart  time histories of each batch, logged into timehistories.rrd
-      results.csv, results.parquet  one row per point, sorted by point_id, deterministic
+      results.csv, results.parquet  one row per point, in campaign order, deterministic
       manifest.json                 command line, hashes, versions, timings
       campaign.yaml, aircraft.yaml  copies of the inputs as run
 
@@ -32,7 +32,7 @@ import pandas as pd
 from .errors import InputError
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
 
-__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "results_frame", "jsonable"]
+__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
 
@@ -196,13 +196,13 @@ class RunDirectory:
 
 
 def results_frame(records: Iterable[dict]) -> pd.DataFrame:
-    """The results table: one row per record, :data:`RESULT_COLUMNS`, sorted by point_id.
+    """The results table: one row per record, in the order given (the campaign's), :data:`RESULT_COLUMNS`.
 
     Numeric columns are float64 (NaN where a column does not apply to a point's kind), text
     columns are strings or None, ``meets_113_vsr`` is a nullable boolean: the same records always
     give the same bytes.
     """
-    rows = sorted((result_row(r) for r in records), key=lambda row: row["point_id"])
+    rows = [result_row(r) for r in records]
     frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     for column in COLUMNS:
         name = column.name
@@ -213,3 +213,57 @@ def results_frame(records: Iterable[dict]) -> pd.DataFrame:
         else:
             frame[name] = pd.to_numeric(frame[name], errors="coerce").astype("float64")
     return frame
+
+
+def _read_json(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError.single(path, f"cannot read the file: {exc}") from None
+    except json.JSONDecodeError as exc:
+        raise InputError.single(path, f"not valid JSON: {exc.msg}", line=exc.lineno) from None
+    if not isinstance(data, dict):
+        raise InputError.single(path, "expected a JSON object")
+    return data
+
+
+def read_run(out_dir: str | Path) -> tuple[list[dict], dict]:
+    """Read the point records and the manifest of a run directory, for the report and other readers.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        The run directory written by ``flighttest run``.
+
+    Returns
+    -------
+    records, manifest
+        The point records in campaign order (the order of the manifest's ``input_hashes``; records
+        it does not name follow, by ``point_id``) and the manifest (empty if there is none).
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        If ``out_dir`` is not a directory, holds no point records, or a record is not valid JSON
+        or lacks ``point_id``, ``kind`` or ``status``.
+    """
+    out = Path(out_dir)
+    if not out.is_dir():
+        raise InputError.single(out, "no such run directory (run `flighttest run CAMPAIGN -o OUT` first)")
+    files = sorted((out / "points").glob("*.json"))
+    if not files:
+        raise InputError.single(out, "not a flighttest run directory: no point records in points/*.json")
+    records = []
+    for path in files:
+        record = _read_json(path)
+        missing = [k for k in ("point_id", "kind", "status") if k not in record]
+        if missing:
+            raise InputError.single(path, f"point record lacks {', '.join(missing)}")
+        if record["kind"] not in ("vmcg", "vmca"):
+            raise InputError.single(path, f"unknown point kind {record['kind']!r}", field="kind")
+        record.setdefault("conditions", {})
+        records.append(record)
+    manifest = _read_json(out / MANIFEST) if (out / MANIFEST).is_file() else {}
+    order = {point_id: i for i, point_id in enumerate(manifest.get("input_hashes") or {})}
+    records.sort(key=lambda r: (order.get(r["point_id"], len(order)), r["point_id"]))
+    return records, manifest

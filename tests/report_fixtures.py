@@ -238,7 +238,7 @@ def write_run_directory(out: Path, records: list[dict], *, title: str, histories
         (out / "points" / f"{record['point_id']}.json").write_text(json.dumps(record, indent=1))
     for point_id, history in (histories or {}).items():
         history.to_frame().to_parquet(out / "histories" / f"{point_id}.parquet")
-    frame = pd.DataFrame([_results_row(r) for r in records]).sort_values("point_id")
+    frame = pd.DataFrame([_results_row(r) for r in records])
     frame.to_csv(out / "results.csv", index=False)
     frame.to_parquet(out / "results.parquet", index=False)
     campaign_text = f"format: flighttest-campaign/1\ntitle: {json.dumps(title)}\naircraft: aircraft.yaml\n"

@@ -25,9 +25,10 @@ from .. import __version__
 from ..aircraft import load_aircraft
 from ..constants import DEVIATION_LIMIT, PEDAL_FORCE_LIMIT
 from ..errors import InputError
+from ..store import read_run
 from ..units import DIMENSIONS, UnitError, from_si, registry
 
-__all__ = ["build_context", "load_records", "governing_points", "DETAIL_ALL_MAX", "DETAIL_MAX"]
+__all__ = ["build_context", "governing_points", "DETAIL_ALL_MAX", "DETAIL_MAX"]
 
 #: A campaign with at most this many V_MCG points gets a detail page for every point.
 DETAIL_ALL_MAX = 12
@@ -77,58 +78,6 @@ def _deg(a: float | None) -> float | None:
 
 def _diff(a: float | None, b: float | None) -> float | None:
     return None if a is None or b is None else a - b
-
-
-def _read_json(path: Path) -> dict:
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError.single(path, f"cannot read the file: {exc}") from None
-    except json.JSONDecodeError as exc:
-        raise InputError.single(path, f"not valid JSON: {exc.msg}", line=exc.lineno) from None
-    if not isinstance(data, dict):
-        raise InputError.single(path, "expected a JSON object")
-    return data
-
-
-def load_records(out_dir: str | Path) -> tuple[list[dict], dict]:
-    """Read the point records and the manifest of a run directory.
-
-    Parameters
-    ----------
-    out_dir : str or Path
-        The run directory written by ``flighttest run``.
-
-    Returns
-    -------
-    records, manifest
-        The point records sorted by ``point_id`` and the manifest (empty if there is none).
-
-    Raises
-    ------
-    flighttest.errors.InputError
-        If ``out_dir`` is not a directory, holds no point records, or a record is not valid JSON
-        or lacks ``point_id``, ``kind`` or ``status``.
-    """
-    out = Path(out_dir)
-    if not out.is_dir():
-        raise InputError.single(out, "no such run directory (run `flighttest run CAMPAIGN -o OUT` first)")
-    files = sorted((out / "points").glob("*.json"))
-    if not files:
-        raise InputError.single(out, "not a flighttest run directory: no point records in points/*.json")
-    records = []
-    for path in files:
-        record = _read_json(path)
-        missing = [k for k in ("point_id", "kind", "status") if k not in record]
-        if missing:
-            raise InputError.single(path, f"point record lacks {', '.join(missing)}")
-        if record["kind"] not in ("vmcg", "vmca"):
-            raise InputError.single(path, f"unknown point kind {record['kind']!r}", field="kind")
-        record.setdefault("conditions", {})
-        records.append(record)
-    records.sort(key=lambda r: r["point_id"])
-    manifest = _read_json(out / "manifest.json") if (out / "manifest.json").is_file() else {}
-    return records, manifest
 
 
 def _condition_columns(records: list[dict]) -> tuple[list[dict], list[dict]]:
@@ -627,7 +576,7 @@ def build_context(out_dir: str | Path) -> dict:
         If ``out_dir`` is not a readable run directory.
     """
     out = Path(out_dir)
-    records, manifest = load_records(out)
+    records, manifest = read_run(out)
     vmcg_records = [r for r in records if r["kind"] == "vmcg"]
     vmca_records = [r for r in records if r["kind"] == "vmca"]
     aircraft = _aircraft(out)

@@ -95,8 +95,8 @@ def test_run_huang_table1(tmp_path, capsys):
     assert main(["run", str(CAMPAIGNS / "huang2011-table1.yaml"), "-o", str(out), "--jobs", "2", "--no-pdf"]) == 0
     results = pd.read_csv(out / "results.csv")
     assert tuple(results.columns) == RESULT_COLUMNS
-    assert results["point_id"].tolist() == sorted(results["point_id"])
-    assert sorted(results["t_pd_s"]) == [1.0, 1.5, 2.0, 2.5]
+    # campaign order (Table 1's rows), not the order of the point hashes
+    assert results["t_pd_s"].tolist() == [1.0, 1.5, 2.0, 2.5]
     assert set(results["status"]) <= {"ok", "not_demonstrable"}
     ok = results[results["status"] == "ok"]
     assert (ok["vmcg_kt"] * 0.514444 - ok["vmcg_mps"]).abs().max() < 1e-3

@@ -8,7 +8,8 @@ import pytest
 import report_fixtures as fx
 
 from flighttest.errors import InputError
-from flighttest.report.context import DETAIL_MAX, build_context, governing_points, load_records
+from flighttest.report.context import DETAIL_MAX, build_context, governing_points
+from flighttest.store import read_run
 
 KT = 1852.0 / 3600.0
 
@@ -116,13 +117,13 @@ def test_governing_point_is_highest_vmcg_per_configuration():
 
 def test_missing_or_invalid_run_directory_is_an_input_error(tmp_path):
     with pytest.raises(InputError, match="no such run directory"):
-        load_records(tmp_path / "nothing")
+        read_run(tmp_path / "nothing")
     with pytest.raises(InputError, match="no point records"):
-        load_records(tmp_path)
+        read_run(tmp_path)
     (tmp_path / "points").mkdir()
     (tmp_path / "points" / "x.json").write_text("{not json")
     with pytest.raises(InputError, match="not valid JSON"):
-        load_records(tmp_path)
+        read_run(tmp_path)
     (tmp_path / "points" / "x.json").write_text(json.dumps({"point_id": "x"}))
     with pytest.raises(InputError, match="lacks kind, status"):
-        load_records(tmp_path)
+        read_run(tmp_path)

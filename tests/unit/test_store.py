@@ -74,7 +74,7 @@ def test_jsonable_turns_non_finite_numbers_into_null():
     assert jsonable({"a": math.inf, "b": (1.0, math.nan), "c": "x"}) == {"a": None, "b": [1.0, None], "c": "x"}
 
 
-def test_results_table_has_the_column_contract_and_is_sorted(tmp_path):
+def test_results_table_has_the_column_contract_and_keeps_the_campaign_order(tmp_path):
     vmcg = {"V_mcg": 40.0, "d_max": 8.5, "failed_engine": "right_outboard", "window": [40.0, 55.0],
             "governing": {"d_max_main_gear": 10.1}, "reason": ""}
     vmca = {"V_mca_tas": 80.0, "V_mca_cas": 79.0, "branch": "rudder_limited", "beta": 0.01, "delta_r": 0.26,
@@ -85,7 +85,7 @@ def test_results_table_has_the_column_contract_and_is_sorted(tmp_path):
                record("vmcg-c", status="error", error="FloatingPointError: diverged")]
     frame = results_frame(records)
     assert tuple(frame.columns) == RESULT_COLUMNS
-    assert frame["point_id"].tolist() == ["vmca-a", "vmcg-b", "vmcg-c"]
+    assert frame["point_id"].tolist() == ["vmcg-b", "vmca-a", "vmcg-c"]
     row = frame.set_index("point_id").loc["vmcg-b"]
     assert row["vmcg_kt"] == pytest.approx(40.0 / 0.514444, rel=1e-5)
     assert row["beta_k_balance_deg"] == pytest.approx(4.3)
@@ -94,5 +94,5 @@ def test_results_table_has_the_column_contract_and_is_sorted(tmp_path):
     run = RunDirectory.prepare(tmp_path / "out")
     run.write_results(records)
     first = (run.path / "results.csv").read_bytes(), (run.path / "results.parquet").read_bytes()
-    run.write_results(list(reversed(records)))
+    run.write_results(records)
     assert ((run.path / "results.csv").read_bytes(), (run.path / "results.parquet").read_bytes()) == first
