@@ -65,6 +65,7 @@ import rerun.blueprint as rrb
 
 from .aircraft import Aircraft, load_aircraft
 from .results import EngineFailureRun, RunSummary, TimeHistory, VmcaResult, VmcgResult
+from .units import KNOT
 
 __all__ = [
     "APPLICATION_ID",
@@ -93,10 +94,6 @@ RUN_SAMPLE_INTERVAL = 0.1
 #: Most V_MCG points that get a tab of their own in the default blueprint; the rest are in the
 #: recording and reachable from the viewer's entity tree.
 MAX_POINT_TABS = 24
-
-_DEG = 180.0 / math.pi
-_KN = 1e-3
-_KT = 3600.0 / 1852.0
 
 _GREY = (150, 150, 150)
 _RED = (220, 50, 47)
@@ -128,15 +125,15 @@ def _rgb(*colors: tuple[int, int, int]) -> Callable[[TimeHistory], list[tuple[in
 
 
 def _gear_forces(h: TimeHistory) -> np.ndarray:
-    return np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * _KN
+    return np.column_stack([h.N_main_left, h.N_main_right, h.N_nose, h.Fy_main_left, h.Fy_main_right, h.Fy_nose]) * 1e-3  # [N] -> [kN]
 
 
 _DISTANCE = Signal("distance_m", lambda h: h.x, _names("distance along the runway x"))
 _SPEED = Signal("speed_mps", lambda h: np.column_stack([h.V_cas, h.V]), _names("CAS", "ground speed V_k"))
-_HEADING = Signal("heading_deg", lambda h: np.column_stack([h.psi, h.chi, h.beta_k]) * _DEG,
+_HEADING = Signal("heading_deg", lambda h: np.degrees(np.column_stack([h.psi, h.chi, h.beta_k])),
                   _names("heading psi", "track chi", "path sideslip beta_k"))
-_YAW_RATE = Signal("yaw_rate_degps", lambda h: h.r * _DEG, _names("yaw rate r"))
-_THRUST = Signal("thrust_kN", lambda h: h.thrust * _KN, lambda h: list(h.engine_names))
+_YAW_RATE = Signal("yaw_rate_degps", lambda h: np.degrees(h.r), _names("yaw rate r"))
+_THRUST = Signal("thrust_kN", lambda h: h.thrust * 1e-3, lambda h: list(h.engine_names))
 _GEAR_FORCES = Signal("gear_forces_kN", _gear_forces,
                       _names("wheel load main left", "wheel load main right", "wheel load nose",
                              "tire side force main left", "tire side force main right", "tire side force nose"))
@@ -151,7 +148,7 @@ SIGNALS: tuple[Signal, ...] = (
     Signal("deviation_m", lambda h: np.column_stack([h.y, h.y_main_gear]),
            _names("CG deviation y", "outer main gear (failed side)"), _rgb(_BLUE, _TEAL)),
     replace(_HEADING, colors=_rgb(_BLUE, _ORANGE, _GREEN)),
-    Signal("controls_deg", lambda h: np.column_stack([h.delta_r, h.delta_a]) * _DEG,
+    Signal("controls_deg", lambda h: np.degrees(np.column_stack([h.delta_r, h.delta_a])),
            _names("rudder delta_r", "aileron delta_a"), _rgb(_BLUE, _ORANGE)),
     replace(_THRUST, colors=lambda h: [_PALETTE[j % len(_PALETTE)] for j in range(len(h.engine_names))]),
 )
@@ -162,8 +159,8 @@ SIGNALS: tuple[Signal, ...] = (
 RUN_SIGNALS: tuple[Signal, ...] = (
     Signal("deviation_m", lambda h: h.y, _names("CG deviation y")),
     _DISTANCE, _SPEED, _HEADING, _YAW_RATE,
-    Signal("rudder_deg", lambda h: h.delta_r * _DEG, _names("rudder delta_r")),
-    Signal("aileron_deg", lambda h: h.delta_a * _DEG, _names("aileron delta_a")),
+    Signal("rudder_deg", lambda h: np.degrees(h.delta_r), _names("rudder delta_r")),
+    Signal("aileron_deg", lambda h: np.degrees(h.delta_a), _names("aileron delta_a")),
     _THRUST, _GEAR_FORCES,
 )
 
@@ -390,7 +387,7 @@ class _Sink:
 
 def _run_label(k: int, run: EngineFailureRun) -> str:
     s = run.summary
-    return f"#{k} V_ef {s.V_ef:.2f} m/s ({s.V_ef * _KT:.1f} kt)"
+    return f"#{k} V_ef {s.V_ef:.2f} m/s ({s.V_ef / KNOT:.1f} kt)"
 
 
 def _log_shown(batch: _Batch, prefix: str, h: TimeHistory, limit: float) -> None:
@@ -617,7 +614,7 @@ def _log_pose(batch: _Batch, prefix: str, h: TimeHistory) -> None:
 def _summary_vmcg(record: dict, result: VmcgResult, shown: EngineFailureRun | None) -> str:
     lines = [f"## {record['point_id']} — V_MCG — {record.get('label', '')}", ""]
     if result.status == "ok":
-        lines.append(f"**V_MCG = {result.V_mcg:.2f} m/s CAS ({result.V_mcg * _KT:.1f} kt)**, d_max "
+        lines.append(f"**V_MCG = {result.V_mcg:.2f} m/s CAS ({result.V_mcg / KNOT:.1f} kt)**, d_max "
                      f"{result.d_max:.2f} m (limit {result.deviation_limit:g} m), failed engine "
                      f"`{result.failed_engine}`.")
         if result.window:
@@ -726,7 +723,8 @@ def _log_vmca(sink: _Sink, entries: list[tuple[dict, VmcaResult]], describe: boo
         return np.nan if x is None else float(x)
 
     speeds = [[value(r.V_mca_cas), r.V_stall_cas, 1.13 * r.V_stall_cas] for _, r in entries]
-    angles = [[value(r.delta_r) * _DEG, value(r.delta_a) * _DEG, value(r.beta) * _DEG] for _, r in entries]
+    angles = [[math.degrees(value(r.delta_r)), math.degrees(value(r.delta_a)), math.degrees(value(r.beta))]
+              for _, r in entries]
     for name, values, names in (
         ("speeds_mps", speeds, ["V_MCA (CAS)", "V_S (CAS)", "1.13 V_SR (CAS)"]),
         ("angles_deg", angles, ["rudder", "aileron", "sideslip"]),
