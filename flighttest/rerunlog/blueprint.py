@@ -1,0 +1,103 @@
+"""The default blueprint (viewer layout) of a recording: a tab per V_MCG point and one for the V_MCA sweeps."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+
+import rerun as rr
+import rerun.blueprint as rrb
+
+from .signals import GREY, SHOWN_WIDTH, SIM_TIME, WEIGHT
+
+__all__ = ["MAX_POINT_TABS", "default_blueprint"]
+
+#: Most V_MCG points that get a tab of their own in the default blueprint; the rest are in the
+#: recording and reachable from the viewer's entity tree.
+MAX_POINT_TABS = 24
+
+_POINT = re.compile(r"^/points/((?:[^/\\]|\\.)+)/")
+
+
+def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+    """3D runway view and search log beside deviation, heading/sideslip, rudder and thrust panels."""
+    source = next((f"{prefix}/{name}" for name in ("governing", "closest") if f"{prefix}/{name}/deviation_m" in paths),
+                  f"{prefix}/runs")
+
+    def contents(*entities: str) -> list[str]:
+        return [f"+ {e}" for e in entities if e in paths]
+
+    # runs/ carries no style: its runs are drawn translucent grey, under the shown run's colors
+    grey = [rr.SeriesLines(colors=[(*GREY, 110)], widths=[1.0])]
+    wide = [rr.SeriesLines(widths=[SHOWN_WIDTH])]
+    legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
+    series = rrb.Vertical(
+        rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
+                           plot_legend=rrb.PlotLegend(visible=False),
+                           contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide,
+                           contents=contents(f"{source}/heading_deg")),
+        rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
+                           plot_legend=rrb.PlotLegend(visible=False),
+                           contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, contents=contents(f"{source}/thrust_kN")),
+    )
+    left = rrb.Vertical(
+        rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",
+                          eye_controls=rrb.EyeControls3D(position=[-70.0, 0.0, -30.0], look_target=[60.0, 0.0, 0.0],
+                                                         eye_up=[0.0, 0.0, -1.0],
+                                                         tracking_entity=f"{prefix}/world/airplane"),
+                          line_grid=rrb.LineGrid3D(visible=False)),
+        rrb.Tabs(
+            rrb.TextDocumentView(name="summary", origin=f"{prefix}/summary"),
+            rrb.TextLogView(name="search log", origin=f"{prefix}/search"),
+            rrb.TimeSeriesView(name="search (timeline search_step)", origin=f"{prefix}/search"),
+        ),
+        row_shares=[3, 2],
+    )
+    return rrb.Horizontal(left, series, column_shares=[1, 1], name=name)
+
+
+def _natural_key(text: str) -> list:
+    """Sort key that orders the numbers inside a text by value ("t_pd 2 s" before "t_pd 10 s")."""
+    return [(0, float(part), "") if i % 2 else (1, 0.0, part) for i, part in enumerate(re.split(r"(\d+(?:\.\d+)?)", text))]
+
+
+def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | None = None) -> rrb.Blueprint:
+    """The default layout for a recording holding ``entity_paths``.
+
+    One tab per V_MCG point (at most :data:`MAX_POINT_TABS`, in natural order of their labels):
+    the 3D runway view with the summary and search log below it, beside the time series of lateral
+    deviation (with the limits and every run of the search), heading and sideslip, rudder and
+    aileron, and thrust. A last tab holds the V_MCA sweeps over weight.
+
+    Parameters
+    ----------
+    entity_paths : iterable of str
+        Entity paths of the recording (e.g. from its schema).
+    labels : mapping of str to str, optional
+        Tab name of each point, by its entity path (:func:`~flighttest.rerunlog.point_path`); default the point id.
+    """
+    paths = set(entity_paths)
+    labels = dict(labels or {})
+    prefixes = {f"/points/{m.group(1)}" for p in paths if (m := _POINT.match(p)) and "/world" in p}
+    named = {prefix: labels.get(prefix) or prefix.removeprefix("/points/").replace("\\", "") for prefix in prefixes}
+    order = sorted(prefixes, key=lambda prefix: (_natural_key(named[prefix]), prefix))
+    tabs = [_point_tab(prefix, named[prefix], paths) for prefix in order[:MAX_POINT_TABS]]
+    groups = sorted({p.rsplit("/", 1)[0] for p in paths if p.startswith("/vmca/") and p.endswith("/speeds_mps")})
+    if groups:
+        everything = rrb.TimeAxis(view_range=rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(),
+                                                            end=rrb.TimeRangeBoundary.infinite()))
+        tabs.append(rrb.Vertical(
+            rrb.TimeSeriesView(name="V_MCA, V_S, 1.13 V_SR [m/s CAS] over weight (timeline weight_kg)", axis_x=everything,
+                               contents=[f"+ {g}/speeds_mps" for g in groups]),
+            rrb.TimeSeriesView(name="rudder, aileron, sideslip [deg] over weight", axis_x=everything,
+                               contents=[f"+ {g}/angles_deg" for g in groups]),
+            rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
+            row_shares=[2, 2, 1], name="V_MCA",
+        ))
+    timeline = SIM_TIME if prefixes else (WEIGHT if groups else SIM_TIME)
+    root = rrb.Tabs(*tabs) if tabs else rrb.TextDocumentView(name="empty run", origin="/summary")
+    return rrb.Blueprint(root, rrb.TimePanel(timeline=timeline, state=rrb.PanelState.Collapsed),
+                         rrb.BlueprintPanel(state=rrb.PanelState.Collapsed),
+                         rrb.SelectionPanel(state=rrb.PanelState.Collapsed))

@@ -1,0 +1,128 @@
+"""The merge: a run's point records and part files logged into ``OUT/timehistories.rrd`` with its blueprint."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping
+from pathlib import Path
+
+import rerun as rr
+
+from ..aircraft import load_aircraft
+from ..results import EngineFailureRun, RunSummary, TimeHistory, VmcaResult, VmcgResult
+from .blueprint import default_blueprint
+from .encoding import Batch, Sink
+from .parts import read_part
+from .signals import point_path
+from .vmca import log_vmca, vmca_group
+from .vmcg import log_vmcg
+
+__all__ = ["APPLICATION_ID", "merge_parts"]
+
+#: Rerun application id of every flighttest recording.
+APPLICATION_ID = "flighttest"
+
+
+def _vmcg_result(stored: dict, histories: Mapping[str, TimeHistory]) -> VmcgResult:
+    """A point's VmcgResult from its record (``vmcg``) and the histories of its part."""
+    runs = tuple(EngineFailureRun(RunSummary(**summary), histories.get(str(k)))
+                 for k, summary in enumerate(stored["runs"]))
+    governing = None
+    if stored["governing"] is not None:
+        summary = RunSummary(**stored["governing"])
+        governing = (EngineFailureRun(summary, histories["governing"]) if "governing" in histories else
+                     next((run for run in runs if run.summary == summary), EngineFailureRun(summary)))
+    best = stored["best_d_max"]
+    return VmcgResult(stored["status"], stored["V_mcg"], stored["failed_engine"], stored["deviation_limit"],
+                      stored["d_max"], math.inf if best is None else best,
+                      tuple(stored["window"]) if stored["window"] else None, runs, governing,
+                      reason=stored["reason"], tolerance=stored["tolerance"])
+
+
+def _log_failed(sink: Sink, record: dict) -> None:
+    text = (f"## {record['point_id']} — {record.get('kind', '')} — {record.get('label', '')}\n\n"
+            f"**{record.get('status', 'error')}**: {record.get('error') or 'no result'}")
+    static = Batch()
+    static.text_document(f"{point_path(record['point_id'])}/summary", text)
+    static.send(sink)
+
+
+def merge_parts(out_dir: str | Path, run_id: str) -> Path:
+    """Write ``OUT/timehistories.rrd``: every point of the run, its V_MCA sweeps and the blueprint.
+
+    The point records ``OUT/points/<point_id>.json`` say what goes in: each V_MCG record names the
+    part that holds its runs' histories (``rerun_part``), so a point computed again on
+    ``--resume`` is taken from its new part only, and a part no record names is left out. V_MCA
+    points are logged from their records, one sweep over weight per set of other conditions, and
+    failed points as their summary. The aircraft (``OUT/aircraft.yaml``, if there) draws the
+    airplane in the 3D views. The blueprint names each point's tab by its label.
+
+    Parts are read in sorted file-name order, so the same parts always give the same file. The
+    file is written next to its final name and moved into place, so a reader never sees a
+    half-written file (nor a stale one: a failed merge leaves none).
+
+    Parameters
+    ----------
+    out_dir : str or pathlib.Path
+        The run directory.
+    run_id : str
+        Recording id of the run; every part must carry it.
+
+    Returns
+    -------
+    pathlib.Path
+        ``OUT/timehistories.rrd``.
+
+    Raises
+    ------
+    ValueError
+        If a part was written for another run than ``run_id``, or lacks a point its record names it for.
+    """
+    out_dir = Path(out_dir)
+    records = [json.loads(f.read_text()) for f in sorted((out_dir / "points").glob("*.json"))]
+    members: dict[str, list[dict]] = {}  # part file name -> the records that name it
+    for record in records:
+        if record.get("rerun_part"):
+            members.setdefault(record["rerun_part"], []).append(record)
+    groups: dict[str, list] = {}
+    for record in records:
+        if record.get("vmca"):
+            groups.setdefault(vmca_group(record)[0], []).append((record, VmcaResult(**record["vmca"])))
+    aircraft_file = out_dir / "aircraft.yaml"
+    aircraft = load_aircraft(aircraft_file) if aircraft_file.is_file() else None
+    final = out_dir / "timehistories.rrd"
+    tmp = final.with_name(final.name + ".tmp")
+    rec = rr.RecordingStream(APPLICATION_ID, recording_id=run_id, send_properties=False)
+    rec.save(tmp)
+    sink = Sink(rec, set())
+    try:
+        for name in sorted(members):
+            part = out_dir / "rerun" / name
+            histories = read_part(part, run_id, {record["point_id"] for record in members[name]})
+            for record in members[name]:
+                if record.get("vmcg"):
+                    if record["vmcg"]["runs"] and record["point_id"] not in histories:
+                        raise ValueError(f"{part}: holds no log of point {record['point_id']}, "
+                                         "which its record says it does")
+                    result = _vmcg_result(record["vmcg"], histories.get(record["point_id"], {}))
+                    log_vmcg(sink, record, result, aircraft)
+                else:
+                    _log_failed(sink, record)
+        for group in sorted(groups):
+            log_vmca(sink, groups[group], describe=len(groups) > 1)
+        if not sink.entities:
+            empty = Batch()
+            empty.text_document("/summary", "No point of this run was logged.", markdown=False)
+            empty.send(sink)
+        labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
+        rec.send_blueprint(default_blueprint(sink.entities, labels), make_active=False, make_default=True)
+    except BaseException:
+        rec.disconnect()
+        tmp.unlink(missing_ok=True)
+        raise
+    rec.flush()
+    rec.disconnect()
+    os.replace(tmp, final)
+    return final
