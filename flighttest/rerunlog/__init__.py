@@ -14,15 +14,13 @@ entity.
 
 Modules
 -------
-``signals``  timelines, entity paths, colors, the signal groups of a run (:data:`SIGNALS`, :data:`RUN_SIGNALS`)
-``runs``     which runs of a search are logged, at which samples, in which order; the shown run
-``encoding`` the Arrow columns Rerun stores: the one module tied to the rerun-sdk version
-``vmcg``     a V_MCG point: runs, shown run, search log, summary
-``world``    its 3-D view: runway, ground tracks, airframe
-``vmca``     the V_MCA sweeps over weight
-``parts``    the part files the workers write (:func:`save_points`)
-``merge``    the merge of a run into its ``.rrd`` (:func:`merge_parts`)
-``blueprint`` the default viewer layout
+- ``signals``: timelines, entity paths, colors, the signal groups of a run (:data:`SIGNALS`, :data:`RUN_SIGNALS`).
+- ``runs``: which runs of a search are logged, at which samples, in which order; which one is shown.
+- ``encoding``: the Arrow columns Rerun stores, the one module tied to the rerun-sdk version.
+- ``vmcg``: a V_MCG point (its runs, the shown run, the search log, the summary); ``world``: its 3-D view.
+- ``vmca``: the V_MCA sweeps over weight.
+- ``parts``: the part files the workers write (:func:`save_points`).
+- ``merge``: a run's records and parts into its ``.rrd`` (:func:`merge_parts`); ``blueprint``: its layout.
 
 Layout of the recording (application id ``flighttest``, recording id = the run's id)
 -------------------------------------------------------------------------------------

@@ -150,6 +150,10 @@ class Batch:
         offsets = [0, len(values)] if self.timeline is None else np.arange(self.rows + 1, dtype=np.int32)
         self._add(entity, pa.ListArray.from_arrays(pa.array(offsets, pa.int32()), values, type=type_), meta)
 
+    def _vector_column(self, entity: str, component: str, values) -> None:
+        """``component`` of ``entity`` from rows of ``values`` (``n x d``), its float32 vectors."""
+        self._column(entity, component, _vectors(_instance_type(component), values))
+
     def scalars(self, entity: str, values, *, counts: np.ndarray | None = None, names: Sequence[str] | None = None,
                 colors=None, widths: Sequence[float] | None = None) -> None:
         """``Scalars`` of ``entity``: one value per row, or a row of k series (``rows x k``), or, with
@@ -210,8 +214,8 @@ class Batch:
     def boxes(self, entity: str, centers, half_sizes, colors, labels: Sequence[str] | None = None) -> None:
         """Solid ``Boxes3D`` in one row (static batches): centers and half sizes (``n x 3`` [m]),
         RGB colors, labels (shown on hover only)."""
-        self._column(entity, "Boxes3D:centers", _vectors(_instance_type("Boxes3D:centers"), centers))
-        self._column(entity, "Boxes3D:half_sizes", _vectors(_instance_type("Boxes3D:half_sizes"), half_sizes))
+        self._vector_column(entity, "Boxes3D:centers", centers)
+        self._vector_column(entity, "Boxes3D:half_sizes", half_sizes)
         self._column(entity, "Boxes3D:colors", _rgba(colors))
         self._column(entity, "Boxes3D:fill_mode")
         if labels is not None:
@@ -225,8 +229,8 @@ class Batch:
     def poses(self, entity: str, translations, quaternions) -> None:
         """``Transform3D`` of ``entity``, one per row: translations (``rows x 3`` [m]) and rotations as
         unit quaternions (``rows x 4``, x y z w)."""
-        self._column(entity, "Transform3D:translation", _vectors(_instance_type("Transform3D:translation"), translations))
-        self._column(entity, "Transform3D:quaternion", _vectors(_instance_type("Transform3D:quaternion"), quaternions))
+        self._vector_column(entity, "Transform3D:translation", translations)
+        self._vector_column(entity, "Transform3D:quaternion", quaternions)
 
     def send(self, sink: Sink) -> None:
         """Log the batch (nothing when it holds no component)."""

@@ -32,7 +32,8 @@ def _framed(file, *messages: pa.Buffer) -> None:
 
 
 def save_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, object]]) -> Path:
-    """Write what the Rerun log of a batch of V_MCG points needs to one part file, for :func:`merge_parts`.
+    """Write what the Rerun log of a batch of V_MCG points needs to one part file, for
+    :func:`~flighttest.rerunlog.merge_parts`.
 
     A worker writes each of its batches to a part of its own with this: the time histories of every
     run of each search, one Arrow table per point with its runs one after the other (two IPC
@@ -40,7 +41,7 @@ def save_points(path: str | Path, run_id: str, items: Sequence[tuple[dict, objec
     with their lengths, and the run id). The run shown in color
     (:func:`~flighttest.rerunlog.runs.shown_run`) is kept at every step, the others at the samples
     ``runs/`` logs (and their last one). The Rerun columns are built and encoded in
-    :func:`merge_parts`, which runs beside the report: on this workload building them costs about
+    :func:`~flighttest.rerunlog.merge_parts`, which runs beside the report: on this workload building them costs about
     half as much as the physics, and the workers are what the run waits for.
 
     Parameters

@@ -51,8 +51,9 @@ def _log_runs(batch: Batch, prefix: str, runs: list[tuple[int, EngineFailureRun]
     k-component signal, at the runs' :func:`search_samples`; ``grid`` [s] holds those times of the
     longest run, which every run shares from the cut until it ends. A row holds the runs still
     going (a prefix of the series). The series names carry the search step and V_ef, and mark the
-    shown run ("sets V_MCG" or "closest attempt"), drawn in color from ``<shown_as>/``. No style is logged: the blueprint draws these in
-    translucent grey under the shown run; elsewhere the viewer gives each run its own color.
+    shown run ("sets V_MCG" or "closest attempt"), drawn in color from ``<shown_as>/``. No style is
+    logged: the blueprint draws these in translucent grey under the shown run; elsewhere the viewer
+    gives each run its own color.
     """
     runs = [runs[j] for j in run_series_order(runs)]
     samples = [search_samples(run.history) for _, run in runs]
