@@ -17,8 +17,6 @@ import numpy as np
 import pyarrow as pa
 import rerun as rr
 
-__all__ = ["Batch", "Sink"]
-
 
 def _templates() -> dict[str, tuple[pa.DataType, dict[bytes, bytes], pa.Array]]:
     """Arrow type, Rerun field metadata and an example row of the components built here without

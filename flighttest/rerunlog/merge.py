@@ -19,7 +19,6 @@ from .signals import point_path
 from .vmca import log_vmca, vmca_group
 from .vmcg import log_vmcg
 
-__all__ = ["APPLICATION_ID", "merge_parts"]
 
 #: Rerun application id of every flighttest recording.
 APPLICATION_ID = "flighttest"

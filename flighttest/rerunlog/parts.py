@@ -18,7 +18,6 @@ import pyarrow as pa
 from ..results import TimeHistory, VmcaResult, VmcgResult
 from .runs import search_samples, shown_run
 
-__all__ = ["read_part", "save_points"]
 
 _RUN_ID, _POINT_ID, _RUNS, _ENGINES = b"flighttest:run_id", b"flighttest:point_id", b"flighttest:runs", b"flighttest:engines"
 #: TimeHistory fields stored in a part, one column each (``thrust`` as a column per engine).

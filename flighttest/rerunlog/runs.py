@@ -14,7 +14,6 @@ import numpy as np
 
 from ..results import EngineFailureRun, TimeHistory, VmcgResult
 
-__all__ = ["RUN_SAMPLE_INTERVAL", "governing_index", "run_series_order", "search_samples", "shown_run"]
 
 #: Sampling interval of the search's runs in ``runs/`` [s]: every run is logged at 10 Hz (and at
 #: its last sample); the shown (governing) run at every integration step. Full-rate histories of

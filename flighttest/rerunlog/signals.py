@@ -14,7 +14,6 @@ import rerun as rr
 
 from ..results import TimeHistory
 
-__all__ = ["RUN_SIGNALS", "SIGNALS", "Signal", "point_path"]
 
 #: Duration timeline: time since the engine cut [s].
 SIM_TIME = "sim_time"
@@ -26,7 +25,7 @@ WEIGHT = "weight_kg"
 #: Line width of the shown run where it is drawn over the runs of the search [ui points].
 SHOWN_WIDTH = 2.5
 
-# RGB
+# colors, RGB 0-255
 GREY = (150, 150, 150)
 RED = (220, 50, 47)
 BLUE = (38, 139, 210)

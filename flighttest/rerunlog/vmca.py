@@ -15,8 +15,6 @@ from ..results import VmcaResult
 from .encoding import Batch, Sink
 from .signals import PALETTE, WEIGHT
 
-__all__ = ["log_vmca", "vmca_group"]
-
 
 def _format_value(value) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)

@@ -20,8 +20,6 @@ from .runs import governing_index, run_series_order, search_samples, shown_run
 from .signals import HISTORY_ARRAYS, RED, RUN_SIGNALS, SEARCH_STEP, SHOWN_WIDTH, SIGNALS, SIM_TIME, point_path
 from .world import airframe, log_pose, log_world
 
-__all__ = ["log_vmcg"]
-
 
 def _run_label(k: int, run: EngineFailureRun) -> str:
     s = run.summary

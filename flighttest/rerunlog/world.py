@@ -17,7 +17,6 @@ from .encoding import Batch
 from .runs import search_samples
 from .signals import BLUE, GREY, RED, TEAL
 
-__all__ = ["RUNWAY_WIDTH", "Airframe", "airframe", "ground_track", "log_pose", "log_world"]
 
 #: Width of the runway drawn in the 3D view [m] (display only: a 45 m runway, ICAO code letter E).
 RUNWAY_WIDTH = 45.0
