@@ -60,7 +60,6 @@ which.
 from .blueprint import default_blueprint
 from .merge import APPLICATION_ID, merge_parts
 from .parts import save_points
-from .runs import _closest_attempt  # noqa: F401 -- the closest-attempt rule, tested on its own
 from .runs import run_series_order, search_samples
 from .signals import RUN_SIGNALS, SIGNALS, point_path
 

@@ -273,7 +273,7 @@ def test_closest_attempt_is_the_best_parallel_run():
     runs = [(0, fx.run(40.0, 14.0, "exceeded")), (1, fx.run(45.0, 11.0, "exceeded")), (2, fx.run(60.0, 0.2, "not_parallel"))]
     runs = [(k, dataclasses.replace(r, summary=dataclasses.replace(r.summary, ended_by="parallel")) if k < 2 else r)
             for k, r in runs]
-    assert rerunlog._closest_attempt(runs) is runs[1][1], "smallest d_max of the runs that came back parallel"
+    assert rerunlog.runs._closest_attempt(runs) is runs[1][1], "smallest d_max of the runs that came back parallel"
 
 
 def test_vmca_sweeps_over_weight(campaign, recording):
