@@ -27,9 +27,9 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from .units import UnitError, to_si
+from .quantities import quantity
 from .yamlfile import load_yaml, validate
 
 __all__ = [
@@ -41,25 +41,9 @@ __all__ = [
     "Propulsion",
     "TireCurve",
     "load_aircraft",
-    "quantity",
 ]
 
 FORMAT = "flighttest-aircraft/1"
-
-
-def quantity(dimension: str, **constraints):
-    """A float field read from a string with units of ``dimension`` and stored in SI.
-
-    ``constraints`` are pydantic ``Field`` bounds on the SI value (``gt=0``...).
-    """
-
-    def parse(value):
-        try:
-            return to_si(value, dimension)
-        except UnitError as exc:
-            raise ValueError(str(exc)) from None
-
-    return Annotated[float, BeforeValidator(parse), Field(**constraints)]
 
 
 Mass = quantity("mass", gt=0)

@@ -56,6 +56,7 @@ the file, line and field.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import itertools
 import json
@@ -75,6 +76,7 @@ from .columns import conditions_record
 from .conditions import AirConditions, GroundConditions
 from .constants import DEVIATION_LIMIT
 from .errors import InputError, Problem
+from .quantities import QuantitySpec
 from .units import DIMENSIONS, UnitError, registry, to_si
 from .yamlfile import line_of, load_yaml, problems_from_validation
 
@@ -91,40 +93,17 @@ DEFAULT_BANK = math.radians(5.0)
 # --- quantities -------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class _Bounds:
-    """Allowed SI interval of a quantity and how to say it in an error message."""
-
-    low: float | None = None
-    high: float | None = None
-    low_open: bool = False  # True: low itself is not allowed
-    expected: str = ""  # e.g. "a positive mass such as '54 t'"
-
-    def check(self, x: float, raw: Any) -> float:
-        low_bad = self.low is not None and (x <= self.low if self.low_open else x < self.low)
-        high_bad = self.high is not None and x > self.high
-        if low_bad or high_bad:
-            raise ValueError(f"expected {self.expected}, found {raw!r}")
-        return x
-
-
-def _parse(value: Any, dimension: str, bounds: _Bounds, units_required: bool) -> float:
-    """One quantity string to an SI float, with the user's text in every error."""
+def _one_value(spec: QuantitySpec, value: Any) -> Any:
+    """Refuse a list or a mapping where one value belongs."""
     if isinstance(value, (list, dict)):
         found = "a list" if isinstance(value, list) else "a mapping"
-        raise ValueError(f"expected {bounds.expected}, found {found} (lists and ranges belong in matrices)")
-    if units_required and isinstance(value, (int, float)) and not isinstance(value, bool):
-        raise ValueError(f"expected {bounds.expected} (with units), found the bare number {value!r}")
-    try:
-        x = to_si(value, dimension)
-    except UnitError as exc:
-        raise ValueError(str(exc)) from None
-    return bounds.check(x, value)
+        raise ValueError(f"expected {spec.expected}, found {found} (lists and ranges belong in matrices)")
+    return value
 
 
-def _quantity(dimension: str, bounds: _Bounds, *, units_required: bool = True):
-    """A float field read from a string with units and stored in SI, within ``bounds``."""
-    return Annotated[float, BeforeValidator(lambda v: _parse(v, dimension, bounds, units_required))]
+def _scalar(spec: QuantitySpec):
+    """The field of one quantity value (a point, the defaults, a reference)."""
+    return Annotated[spec.field(), BeforeValidator(functools.partial(_one_value, spec))]
 
 
 def _choice(*values: str):
@@ -132,25 +111,31 @@ def _choice(*values: str):
 
 
 #: The quantity type of every condition key: (dimension, bounds), or the allowed words.
-_CONDITION_SPECS: dict[str, tuple] = {
-    "weight": ("mass", _Bounds(0.0, None, True, "a positive mass such as '54 t'")),
-    "cg": ("ratio", _Bounds(0.0, 1.0, False, "a CG between 0 % and 100 % MAC such as '25 %'")),
-    "altitude": ("length", _Bounds(-2000.0, 15000.0, False, "a pressure altitude from -2000 m to 15000 m such as '0 ft'")),
-    "temperature": ("temperature", _Bounds(183.15, 333.15, False, "an air temperature from -90 degC to 60 degC such as '15 degC'")),
-    "delta_isa": ("temperature_difference", _Bounds(-80.0, 60.0, False, "an ISA deviation from -80 to 60 delta_degC such as '10 delta_degC'")),
-    "t_pd": ("time", _Bounds(0.0, 20.0, False, "a delay from 0 s to 20 s such as '1.5 s'")),
-    "wind_speed": ("speed", _Bounds(0.0, 50.0, False, "a wind speed from 0 to 97 kt such as '5 kt'")),
-    "wind_from": ("angle", _Bounds(-2 * math.pi, 2 * math.pi, False, "a wind direction from -360 deg to 360 deg such as '90 deg'")),
-    "rolling_friction": ("ratio", _Bounds(0.0, 0.2, False, "a rolling friction coefficient from 0 to 0.2 such as 0.02")),
-    "rotation_speed": ("speed", _Bounds(0.0, None, True, "a positive rotation speed such as '120 kt'")),
-    "deviation_limit": ("length", _Bounds(0.0, None, True, "a positive deviation limit such as '9 m' or '30 ft'")),
-    "bank": ("angle", _Bounds(0.0, math.radians(30.0), False, "a bank angle toward the live engine from 0 deg to 30 deg such as '5 deg'")),
-    "thrust": ("force", _Bounds(0.0, None, True, "a positive asymmetric thrust such as '200 kN'")),
+_CONDITION_SPECS: dict[str, Any] = {
+    "weight": QuantitySpec("mass", gt=0.0, expected="a positive mass such as '54 t'"),
+    "cg": QuantitySpec("ratio", ge=0.0, le=1.0, expected="a CG between 0 % and 100 % MAC such as '25 %'"),
+    "altitude": QuantitySpec("length", ge=-2000.0, le=15000.0,
+                             expected="a pressure altitude from -2000 m to 15000 m such as '0 ft'"),
+    "temperature": QuantitySpec("temperature", ge=183.15, le=333.15,
+                                expected="an air temperature from -90 degC to 60 degC such as '15 degC'"),
+    "delta_isa": QuantitySpec("temperature_difference", ge=-80.0, le=60.0,
+                              expected="an ISA deviation from -80 to 60 delta_degC such as '10 delta_degC'"),
+    "t_pd": QuantitySpec("time", ge=0.0, le=20.0, expected="a delay from 0 s to 20 s such as '1.5 s'"),
+    "wind_speed": QuantitySpec("speed", ge=0.0, le=50.0, expected="a wind speed from 0 to 97 kt such as '5 kt'"),
+    "wind_from": QuantitySpec("angle", ge=-2 * math.pi, le=2 * math.pi,
+                              expected="a wind direction from -360 deg to 360 deg such as '90 deg'"),
+    # a plain number; every other quantity needs units ("25 %" for cg)
+    "rolling_friction": QuantitySpec("ratio", ge=0.0, le=0.2, bare_number=True,
+                                     expected="a rolling friction coefficient from 0 to 0.2 such as 0.02"),
+    "rotation_speed": QuantitySpec("speed", gt=0.0, expected="a positive rotation speed such as '120 kt'"),
+    "deviation_limit": QuantitySpec("length", gt=0.0, expected="a positive deviation limit such as '9 m' or '30 ft'"),
+    "bank": QuantitySpec("angle", ge=0.0, le=math.radians(30.0),
+                         expected="a bank angle toward the live engine from 0 deg to 30 deg such as '5 deg'"),
+    "thrust": QuantitySpec("force", gt=0.0, expected="a positive asymmetric thrust such as '200 kN'"),
     "failed_engine": Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")],
     "nose_wheel": _choice("fixed", "castoring"),
     "deviation_at": _choice("cg", "main_gear"),
 }
-_UNITLESS = {"rolling_friction"}  # plain numbers; every other quantity needs units ("25 %" for cg)
 
 #: Which point kinds use which condition key.
 CONDITION_KINDS: dict[str, frozenset[str]] = {
@@ -163,10 +148,7 @@ CONDITION_KINDS: dict[str, frozenset[str]] = {
 
 def _scalar_type(name: str):
     spec = _CONDITION_SPECS[name]
-    if isinstance(spec, tuple):
-        dimension, bounds = spec
-        return _quantity(dimension, bounds, units_required=name not in _UNITLESS)
-    return spec
+    return _scalar(spec) if isinstance(spec, QuantitySpec) else spec
 
 
 def expand_range(spec: Any, dimension: str, *, units_required: bool = True) -> list[str]:
@@ -232,10 +214,9 @@ def _axis(name: str):
     spec = _CONDITION_SPECS[name]
 
     def parse(value):
-        if isinstance(spec, tuple):
-            dimension, bounds = spec
+        if isinstance(spec, QuantitySpec):
             if isinstance(value, dict):
-                raws: list = expand_range(value, dimension, units_required=name not in _UNITLESS)
+                raws: list = expand_range(value, spec.dimension, units_required=not spec.bare_number)
             else:
                 raws = value if isinstance(value, list) else [value]
             if not raws:
@@ -243,7 +224,7 @@ def _axis(name: str):
             out, bad = [], []
             for i, raw in enumerate(raws):
                 try:
-                    out.append((str(raw), _parse(raw, dimension, bounds, name not in _UNITLESS)))
+                    out.append((str(raw), spec.parse(_one_value(spec, raw))))
                 except ValueError as exc:
                     bad.append(f"item {i}: {exc}" if isinstance(value, list) else str(exc))
             if bad:
@@ -254,7 +235,7 @@ def _axis(name: str):
             raise ValueError("an empty list: give at least one value")
         return [(r, r) for r in raws]
 
-    if isinstance(spec, tuple):
+    if isinstance(spec, QuantitySpec):
         return Annotated[list[tuple[str, float]], BeforeValidator(parse)]
     return Annotated[list[tuple[str, spec]], BeforeValidator(parse)]
 
@@ -272,12 +253,12 @@ _Conditions = create_model(
 _Kind = Literal["vmcg", "vmca"]
 
 
-_SPEED_BOUNDS = _Bounds(0.0, None, True, "a positive speed such as '34.0 m/s', or not_demonstrable")
-_Speed = _quantity("speed", _SPEED_BOUNDS)
+_SPEED = QuantitySpec("speed", gt=0.0, expected="a positive speed such as '34.0 m/s', or not_demonstrable")
+_Speed = _scalar(_SPEED)
 #: A published V_MCG: a speed, or the word ``not_demonstrable``.
 _SpeedOrNone = Annotated[float | str, BeforeValidator(
-    lambda v: v if v == "not_demonstrable" else _parse(v, "speed", _SPEED_BOUNDS, True))]
-_Sideslip = _quantity("angle", _Bounds(0.0, math.pi / 2, False, "a sideslip magnitude such as '4.3 deg'"))
+    lambda v: v if v == "not_demonstrable" else _SPEED.parse(_one_value(_SPEED, v)))]
+_Sideslip = _scalar(QuantitySpec("angle", ge=0.0, le=math.pi / 2, expected="a sideslip magnitude such as '4.3 deg'"))
 
 
 class Reference(_Model):
