@@ -2,11 +2,14 @@
 
 Files are read with ``yaml.SafeLoader`` only: tags never construct Python objects. Duplicate keys,
 which PyYAML silently merges, are reported. Pydantic validation errors are mapped back to the line
-of the offending node by walking the composed node tree along the error's location.
+of the offending node by walking the composed node tree along the error's location. A file format
+may refuse every explicit tag (:func:`tag_problems`) and hint at YAML 1.1's booleans
+(:func:`yaml11_hint`), as the campaign file does.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +18,7 @@ from pydantic import BaseModel, ValidationError
 
 from .errors import InputError, Problem
 
-__all__ = ["load_yaml", "validate"]
+__all__ = ["load_yaml", "line_of", "problems_from_validation", "validate", "tag_problems", "yaml11_hint"]
 
 
 def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
@@ -116,3 +119,24 @@ def validate(model: type[BaseModel], data: Any, file: str, root: yaml.Node | Non
         return model.model_validate(data, context=context)
     except ValidationError as exc:
         raise InputError(problems_from_validation(exc, file, root)) from None
+
+
+def tag_problems(text: str, file: str) -> list[Problem]:
+    """Every explicit YAML tag of ``text`` (``!!python/...``, ``!!binary``, ``!!str``, ``!custom``), as problems."""
+    problems = []
+    try:
+        for token in yaml.scan(text, Loader=yaml.SafeLoader):
+            if isinstance(token, yaml.TagToken):
+                handle, suffix = token.value
+                problems.append(Problem(file, token.start_mark.line + 1, "",
+                                        f"YAML tags are not allowed, found {(handle or '') + suffix!r}"))
+    except yaml.YAMLError:  # load_yaml has accepted the text already
+        pass
+    return problems
+
+
+def yaml11_hint(problem: Problem) -> Problem:
+    """YAML 1.1 reads ``no``, ``yes``, ``on``, ``off`` as booleans: say so where that bites."""
+    if problem.message.endswith(("found False", "found True")):
+        return dataclasses.replace(problem, message=problem.message + " (YAML reads yes/no/on/off as true/false: quote the word)")
+    return problem

@@ -1,0 +1,63 @@
+"""The campaign file: a test matrix of V_MCG and V_MCA points, validated and expanded.
+
+A campaign file is YAML with ``format: flighttest-campaign/1``::
+
+    format: flighttest-campaign/1
+    title: Table 1 of Huang 2011
+    aircraft: aircraft/huang2011-4eng.yaml     # relative to this file
+    defaults:                                   # apply to every point they fit
+      weight: 54 t
+      failed_engine: right_outboard
+    points:                                     # explicit test points
+      - kind: vmcg
+        t_pd: 1.5 s
+    matrices:                                   # cartesian products
+      - kind: vmcg
+        label: build-up
+        weight: ["40 t", "47 t", "54 t"]        # a list ...
+        t_pd: {start: 1 s, stop: 2.5 s, step: 0.5 s}   # ... or a range (stop included)
+        altitude: 0 ft                          # a single value
+
+Every quantity is a string with units, converted once to SI here (:mod:`flighttest.units`).
+Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
+
+==================  ==========================================================================
+``weight``          airplane mass ("54 t", "640000 lb"); required (in the point or defaults)
+``cg``              CG in % MAC ("25 %"); default: the aircraft's ``aerodynamics.reference_cg``
+``altitude``        pressure altitude ("0 ft"); default 0
+``temperature``     outside air temperature ("15 degC"), or ``delta_isa`` ("10 delta_degC")
+``failed_engine``   an engine name of the aircraft file, or ``critical`` (default)
+``t_pd``            pilot recognition and reaction delay ("1.5 s"); default 1.5 s   [vmcg]
+``wind_speed``      wind speed ("5 kt"); default 0                                   [vmcg]
+``wind_from``       direction the wind blows from, from the runway heading, right
+                    positive ("90 deg": from the right); default 0 (headwind)         [vmcg]
+``rolling_friction``  rolling friction coefficient (0.02); default: the aircraft's    [vmcg]
+``nose_wheel``      ``fixed`` or ``castoring``; default: the aircraft's               [vmcg]
+``rotation_speed``  V_R, CAS ("120 kt"); default: the aircraft's                      [vmcg]
+``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
+``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
+``bank``            bank angle toward the live engine ("5 deg"); default 5 deg        [vmca]
+``thrust``          asymmetric thrust ("200 kN"); default: from the propulsion data    [vmca]
+==================  ==========================================================================
+
+An explicit V_MCG point may also carry ``reference: {source, vmcg, vmcg_balance, beta_k_balance}``:
+published values ("34.0 m/s" or ``not_demonstrable``, "42.2 m/s", "4.3 deg") that the report
+shows beside the results. They are not conditions and change neither the id nor the hash.
+
+A point gets a readable ``label`` (its own, or built from the values that vary) and a stable
+``point_id``: its kind and a short hash of its resolved SI conditions, so the same conditions give
+the same id in every campaign and every run. Its ``input_hash`` adds the aircraft data and the
+flighttest version: a stored result is reused on ``--resume`` only when that hash matches.
+
+Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
+the file, line and field.
+"""
+
+from .expansion import MAX_POINTS, expand_range
+from .loader import Campaign, load_campaign
+from .points import TestPoint
+from .resolution import DEFAULT_BANK, DEFAULT_T_PD
+from .schema import CONDITION_KINDS, FORMAT, CampaignFile, MatrixSpec, PointSpec, Reference
+
+__all__ = ["Campaign", "TestPoint", "CONDITION_KINDS", "load_campaign", "expand_range", "FORMAT", "MAX_POINTS",
+           "DEFAULT_T_PD", "DEFAULT_BANK", "CampaignFile", "PointSpec", "MatrixSpec", "Reference"]

@@ -1,0 +1,110 @@
+"""``load_campaign``: read a campaign file safely, validate it with its aircraft, expand and resolve
+its points, and collect every problem on the way into one :class:`~flighttest.errors.InputError`."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from ..aircraft import Aircraft, load_aircraft
+from ..errors import InputError, Problem
+from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
+from .expansion import expand
+from .identity import file_sha256
+from .points import TestPoint, make_points
+from .schema import FORMAT, CampaignFile
+
+__all__ = ["Campaign", "load_campaign"]
+
+
+@dataclass(frozen=True)
+class Campaign:
+    """A loaded campaign: its points in file order, the aircraft, and hashes of both files."""
+
+    path: Path  #: the campaign file
+    title: str
+    description: str
+    aircraft_path: Path  #: the aircraft file (resolved against the campaign's folder)
+    aircraft: Aircraft
+    points: tuple[TestPoint, ...]
+    campaign_sha256: str  #: of the campaign file's bytes
+    aircraft_sha256: str  #: of the aircraft file's bytes
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Load, validate and expand a campaign file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The campaign YAML file.
+
+    Returns
+    -------
+    Campaign
+        The points in file order: explicit points first, then each matrix in row-major order.
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        Listing every problem found, each with file, line and field.
+    """
+    file = str(path)
+    path = Path(path)
+    try:
+        data, root, text = load_yaml(path)
+    except InputError as exc:  # whole-file problems (empty, unreadable) still name a line
+        raise InputError([dataclasses.replace(p, line=p.line or 1) for p in exc.problems]) from None
+    problems = tag_problems(text, file)
+    if problems:
+        raise InputError(problems)
+    if not isinstance(data, dict):
+        raise InputError.single(
+            file, f"expected a mapping starting with 'format: {FORMAT}', found {type(data).__name__} {data!r:.60}", line=1
+        )
+
+    aircraft, aircraft_path, aircraft_problems = _load_aircraft(data.get("aircraft"), path, file, root)
+    try:
+        spec = CampaignFile.model_validate(data)
+    except ValidationError as exc:
+        raise InputError([yaml11_hint(p) for p in problems_from_validation(exc, file, root)]
+                         + aircraft_problems) from None
+    if aircraft_problems:
+        raise InputError(aircraft_problems)
+    if not spec.points and not spec.matrices:
+        raise InputError.single(file, "the campaign has no points: give 'points' or 'matrices'", line=line_of(root, ()))
+
+    rows, problems = expand(spec, data, root, file)
+    defaults = {k: v for k, v in spec.defaults.model_dump().items() if v is not None}
+    points, point_problems = make_points(rows, defaults, aircraft, file, root)
+    if problems or point_problems:
+        raise InputError(problems + point_problems)
+    return Campaign(
+        path=path,
+        title=spec.title,
+        description=spec.description,
+        aircraft_path=aircraft_path,
+        aircraft=aircraft,
+        points=tuple(points),
+        campaign_sha256=file_sha256(path),
+        aircraft_sha256=file_sha256(aircraft_path),
+    )
+
+
+def _load_aircraft(value: Any, path: Path, file: str, root) -> tuple[Aircraft | None, Path | None, list[Problem]]:
+    """The aircraft the campaign names (relative to the campaign's folder), or the problems with it."""
+    if not isinstance(value, str) or not value:
+        return None, None, []  # reported by the model validation
+    aircraft_path = (path.parent / value) if not Path(value).is_absolute() else Path(value)
+    line = line_of(root, ("aircraft",))
+    if not aircraft_path.is_file():
+        return None, None, [Problem(file, line, "aircraft", f"aircraft file not found: {str(aircraft_path)!r}")]
+    try:
+        return load_aircraft(aircraft_path), aircraft_path, []
+    except InputError as exc:
+        return None, None, [Problem(file, line, "aircraft", f"the aircraft file {str(aircraft_path)!r} has "
+                                    f"{len(exc.problems)} problem(s), listed below")] + exc.problems

@@ -1,0 +1,66 @@
+"""Test points: each row of the expansion resolved, named (id and input hash) and checked for
+duplicates, in campaign order."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Literal
+
+from ..columns import conditions_record
+from ..conditions import AirConditions, GroundConditions
+from ..errors import Problem
+from ..yamlfile import line_of
+from . import identity
+from .resolution import resolve
+
+if TYPE_CHECKING:
+    import yaml
+
+    from ..aircraft import Aircraft
+    from .expansion import Row
+
+__all__ = ["TestPoint", "make_points"]
+
+
+@dataclass(frozen=True)
+class TestPoint:
+    """One test point, resolved and in SI, ready for the physics."""
+
+    __test__ = False  # not a pytest test class
+
+    point_id: str  #: kind and a short hash of the conditions, e.g. ``vmcg-3f9a0c21d7``
+    label: str  #: readable description, e.g. ``table1 t_pd 1.5 s``
+    kind: Literal["vmcg", "vmca"]
+    conditions: GroundConditions | AirConditions  #: what the physics receives
+    input_hash: str  #: sha256 of the conditions, the aircraft data and the flighttest version
+    source: str  #: where in the file the point comes from, e.g. ``matrices.0`` or ``points.3``
+    reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
+
+    def conditions_record(self) -> dict[str, Any]:
+        """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""
+        return conditions_record(self.kind, self.conditions)
+
+
+def make_points(rows: list[Row], defaults: dict[str, Any], aircraft: Aircraft, file: str,
+                root: yaml.Node | None) -> tuple[list[TestPoint], list[Problem]]:
+    """The test points of ``rows`` (in their order), and every problem found, each once."""
+    aircraft_digest = identity.digest(aircraft.model_dump(mode="json"))
+    problems: list[Problem] = []
+    seen: dict[str, str] = {}  # point id -> source of its first point
+    points = []
+    for row in rows:
+        conditions, row_problems = resolve(row, defaults, aircraft, file, root)
+        problems.extend(row_problems)
+        if conditions is None:
+            continue
+        source = ".".join(map(str, row.loc))
+        record = conditions_record(row.kind, conditions)
+        point_id = identity.point_id(row.kind, record)
+        if point_id in seen:
+            problems.append(Problem(file, line_of(root, row.loc), source,
+                                    f"duplicate point: same conditions as {seen[point_id]} (id {point_id})"))
+            continue
+        seen[point_id] = source
+        input_hash = identity.input_hash(point_id, record, aircraft_digest)
+        points.append(TestPoint(point_id, row.label, row.kind, conditions, input_hash, source, row.reference))
+    return points, list(dict.fromkeys(problems))  # a bad default shows up in every point it reaches

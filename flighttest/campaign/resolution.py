@@ -1,0 +1,99 @@
+"""Resolution: a point's values, the campaign's defaults and the aircraft's data become the
+conditions the physics receives (:class:`~flighttest.conditions.GroundConditions` or
+:class:`~flighttest.conditions.AirConditions`), or the problems that prevent it.
+
+A point's own value wins over the default; a default applies only to the kinds of point that use
+its key; a point's own ``temperature`` or ``delta_isa`` replaces both defaults. What neither gives
+comes from the aircraft file (CG, rolling friction, nose wheel, V_R) or the defaults below.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+from ..atmosphere import isa
+from ..conditions import AirConditions, GroundConditions
+from ..constants import DEVIATION_LIMIT
+from ..errors import Problem
+from ..yamlfile import line_of
+from .schema import CONDITION_KINDS
+
+if TYPE_CHECKING:
+    import yaml
+
+    from ..aircraft import Aircraft
+    from .expansion import Row
+
+__all__ = ["DEFAULT_T_PD", "DEFAULT_BANK", "resolve"]
+
+#: Default pilot delay [s] and V_MCA bank angle [rad] when the campaign gives none.
+DEFAULT_T_PD = 1.5
+DEFAULT_BANK = math.radians(5.0)
+
+
+def resolve(row: Row, defaults: dict[str, Any], aircraft: Aircraft, file: str,
+            root: yaml.Node | None) -> tuple[GroundConditions | AirConditions | None, list[Problem]]:
+    """The conditions of the point ``row`` with the campaign's ``defaults`` (SI, by key), or None and
+    the problems, each at the line of the value that causes it."""
+    wrong = [k for k in row.values if row.kind not in CONDITION_KINDS[k]]
+    if wrong:
+        return None, [Problem(file, line_of(root, row.origins[k]), ".".join(map(str, row.origins[k])),
+                              f"{k} applies to {next(iter(CONDITION_KINDS[k]))} points only, "
+                              f"found it in a {row.kind} point") for k in wrong]
+    values = {k: v for k, v in defaults.items() if row.kind in CONDITION_KINDS[k]}
+    where = {k: ("defaults", k) for k in values}
+    if "temperature" in row.values or "delta_isa" in row.values:  # the point's own temperature wins
+        for k in ("temperature", "delta_isa"):
+            values.pop(k, None)
+    values.update(row.values)
+    where.update(row.origins)
+    return _conditions(row.kind, values, where, row.loc, aircraft, file, root)
+
+
+def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Aircraft, file: str, root):
+    """The physics conditions of one point, or the problems that prevent them."""
+    problems = []
+    point_line = line_of(root, loc)
+
+    def problem(key: str | None, message: str):
+        origin = where.get(key, loc) if key else loc
+        problems.append(Problem(file, line_of(root, origin) or point_line, ".".join(map(str, origin)), message))
+
+    missing = aircraft.missing_for(kind)
+    if missing:
+        problem(None, f"{kind} points need aircraft data the aircraft file lacks: {', '.join(missing)}")
+    if "weight" not in values:
+        problem(None, "weight: required field is missing (give it in the point or in defaults)")
+    if "temperature" in values and "delta_isa" in values:
+        problem("delta_isa", "give temperature or delta_isa, not both")
+    engine = values.get("failed_engine", "critical")
+    names = [e.name for e in aircraft.engines]
+    if engine != "critical" and engine not in names:
+        problem("failed_engine", f"expected 'critical' or an engine of the aircraft ({', '.join(names)}), found {engine!r}")
+    if problems:
+        return None, problems
+
+    altitude = values.get("altitude", 0.0)
+    if "temperature" in values:
+        delta_isa = values["temperature"] - float(isa(altitude).temperature)
+        if not -80.0 <= delta_isa <= 60.0:
+            problem("temperature", f"the temperature is {delta_isa:+.1f} K from ISA at this altitude; expected -80 to +60 K")
+            return None, problems
+    else:
+        delta_isa = values.get("delta_isa", 0.0)
+    common = dict(mass=values["weight"], altitude=altitude, delta_isa=delta_isa, failed_engine=engine)
+    if kind == "vmca":
+        return AirConditions(bank=values.get("bank", DEFAULT_BANK), thrust=values.get("thrust"), **common), []
+    return GroundConditions(
+        cg=values.get("cg", aircraft.aerodynamics.reference_cg),
+        t_pd=values.get("t_pd", DEFAULT_T_PD),
+        wind_speed=values.get("wind_speed", 0.0),
+        wind_from=values.get("wind_from", 0.0),
+        rolling_friction=values.get("rolling_friction", aircraft.gear.rolling_friction),
+        nose_wheel=values.get("nose_wheel", aircraft.gear.nose_wheel),
+        rotation_speed=values.get("rotation_speed", aircraft.takeoff.rotation_speed),
+        deviation_limit=values.get("deviation_limit", DEVIATION_LIMIT),
+        deviation_at=values.get("deviation_at", "cg"),
+        **common,
+    ), []
