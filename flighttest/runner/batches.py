@@ -1,0 +1,116 @@
+"""The work of one batch, in a worker: evaluate its points and store each record; and the batching."""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from typing import Callable, Sequence
+
+from ..aircraft import Aircraft
+from ..campaign import TestPoint
+from ..evaluate import Evaluation
+from ..results import VmcaResult
+from ..store import RunDirectory
+
+__all__ = ["Evaluator", "MAX_BATCH", "BATCHES_PER_WORKER", "point_record", "run_batch", "stored_or_failed",
+           "make_batches"]
+
+#: ``evaluate(aircraft, point) -> Evaluation``: the physics of one point.
+Evaluator = Callable[[Aircraft, TestPoint], Evaluation]
+#: Largest batch per kind: V_MCG points take tenths of a second, V_MCA points microseconds.
+MAX_BATCH = {"vmcg": 8, "vmca": 500}
+#: Batches per worker aimed at, for load balance and a live progress bar.
+BATCHES_PER_WORKER = 8
+
+
+def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: str | None = None) -> dict:
+    """The stored record of one point (``docs/contracts.md``, "Point record")."""
+    return {
+        "point_id": point.point_id,
+        "kind": point.kind,
+        "status": "error" if error is not None else evaluation.status,
+        "input_hash": point.input_hash,
+        "label": point.label,
+        "conditions": point.conditions_record(),
+        "vmcg": evaluation.vmcg.to_dict() if evaluation and evaluation.vmcg else None,
+        "balance": evaluation.balance.to_dict() if evaluation and evaluation.balance else None,
+        "vmca": evaluation.vmca.to_dict() if evaluation and evaluation.vmca else None,
+        "reference": point.reference,
+        "error": error,
+    }
+
+
+def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluator, out_dir: str,
+              rerun_log: tuple[str, str] | None = None) -> list[dict]:
+    """Evaluate ``points`` one after the other, storing each as soon as it is done.
+
+    Parameters
+    ----------
+    rerun_log : (str, str), optional
+        ``(run id, part file name)``: write what the Rerun log needs of the batch (the runs' time
+        histories, :func:`flighttest.rerunlog.save_points`) to ``OUT/rerun/<part>``. The batch's
+        points are then stored together once their part is written, so that a stored point always
+        has its log (one file per batch: a file per point costs more than the writing itself).
+
+    Returns
+    -------
+    list of dict
+        Per point: ``record`` (as stored, without history) and ``seconds`` (evaluation time [s]).
+    """
+    run = RunDirectory(out_dir)
+    done, evaluations = [], []
+    for point in points:
+        start = time.perf_counter()
+        try:
+            evaluation = evaluate(aircraft, point)
+            record = point_record(point, evaluation)
+        except Exception as exc:  # a numerical failure of one point must not stop the others
+            evaluation, record = None, point_record(point, error=f"{type(exc).__name__}: {exc}")
+        seconds = time.perf_counter() - start
+        if rerun_log is None:
+            run.write_point(record, evaluation.history_frame() if evaluation else None)
+        else:
+            evaluations.append(evaluation)
+        done.append({"record": record, "seconds": seconds})
+    if rerun_log is not None:
+        from ..rerunlog import save_points
+
+        # V_MCA points are logged by the merge from their records (a sweep spans batches)
+        logged = [(item["record"], evaluation.result if evaluation else None) for item, evaluation in zip(done, evaluations)
+                  if not (evaluation and isinstance(evaluation.result, VmcaResult))]
+        if logged:
+            part = run.rerun / rerun_log[1]
+            tmp = part.with_name(f".{part.name}.tmp")
+            for record, _ in logged:
+                record["rerun_part"] = part.name
+            save_points(tmp, rerun_log[0], logged)
+            os.replace(tmp, part)
+        for item, evaluation in zip(done, evaluations):
+            run.write_point(item["record"], evaluation.history_frame() if evaluation else None)
+    return done
+
+
+def stored_or_failed(run: RunDirectory, point: TestPoint, exc: BaseException) -> dict:
+    """After a worker failure: the point as stored before the failure, else an error record."""
+    record = run.read_point(point.point_id)
+    if record is None or record.get("input_hash") != point.input_hash:
+        record = point_record(point, error=f"worker failed: {type(exc).__name__}: {exc}")
+        run.write_point(record)
+    return {"record": record, "seconds": float("nan")}
+
+
+def make_batches(points: Sequence[TestPoint], workers: int, batch_size: int | None = None) -> list[list[TestPoint]]:
+    """Consecutive points of one kind, grouped so that each worker gets several batches.
+
+    ``batch_size`` fixes the size; by default it is ``ceil(n / (BATCHES_PER_WORKER * workers))``,
+    at most :data:`MAX_BATCH` of the kind.
+    """
+    batches: list[list[TestPoint]] = []
+    for kind in ("vmcg", "vmca"):
+        of_kind = [p for p in points if p.kind == kind]
+        if not of_kind:
+            continue
+        size = batch_size or max(1, min(MAX_BATCH[kind], math.ceil(len(of_kind) / (BATCHES_PER_WORKER * workers))))
+        batches.extend(of_kind[i : i + size] for i in range(0, len(of_kind), size))
+    return batches

@@ -1,0 +1,144 @@
+"""Executors: where the batches of a run are computed, as an object the runner receives.
+
+An executor runs one function on many argument tuples and hands back each result as it completes:
+:class:`LocalExecutor`, a pool of local processes; :class:`DaskExecutor`, a Dask distributed
+cluster. Both pin BLAS and OpenMP to one thread per worker process: a threaded BLAS in each of
+several workers oversubscribes the cores.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager
+from typing import Any, Callable, Iterator, Protocol, Sequence
+
+__all__ = ["Executor", "LocalExecutor", "DaskExecutor", "THREAD_VARIABLES"]
+
+#: Environment variables that pin BLAS/OpenMP/numba threads to one per worker process.
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "VECLIB_MAXIMUM_THREADS",
+                    "NUMEXPR_NUM_THREADS", "NUMBA_NUM_THREADS")
+
+
+class Executor(Protocol):
+    """Runs a function on many argument tuples, yielding results in completion order."""
+
+    name: str  #: ``local`` or ``dask``
+    workers: int  #: number of worker processes
+
+    def __enter__(self) -> "Executor": ...
+
+    def __exit__(self, *exc) -> None: ...
+
+    def map_unordered(self, fn: Callable, tasks: Sequence[tuple]) -> Iterator[tuple[int, Any, BaseException | None]]:
+        """Yield ``(task index, result, None)`` or ``(task index, None, exception)`` as tasks finish."""
+        ...
+
+
+@contextmanager
+def _single_threaded_children():
+    """Pin BLAS and OpenMP to one thread in processes started inside this block."""
+    saved = {name: os.environ.get(name) for name in THREAD_VARIABLES}
+    os.environ.update({name: "1" for name in THREAD_VARIABLES})
+    try:
+        yield
+    finally:
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+
+
+class LocalExecutor:
+    """A pool of local worker processes (``concurrent.futures.ProcessPoolExecutor``, spawned).
+
+    Parameters
+    ----------
+    jobs : int, optional
+        Number of worker processes; default: every core of the machine.
+    """
+
+    name = "local"
+
+    def __init__(self, jobs: int | None = None):
+        self.workers = jobs or os.cpu_count() or 1
+        self._pool = None
+        self._env = None
+
+    def __enter__(self):
+        self._env = _single_threaded_children()
+        self._env.__enter__()
+        # spawn: a clean interpreter per worker, the same on every platform, safe with threads
+        self._pool = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
+        return self
+
+    def __exit__(self, *exc):
+        try:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+        finally:
+            self._env.__exit__(None, None, None)
+
+    def map_unordered(self, fn, tasks):
+        from concurrent.futures import as_completed
+
+        futures = {self._pool.submit(fn, *args): i for i, args in enumerate(tasks)}
+        for future in as_completed(futures):
+            exc = future.exception()
+            yield futures[future], (None if exc else future.result()), exc
+
+
+class DaskExecutor:
+    """A Dask distributed cluster: an existing scheduler, or a LocalCluster on 127.0.0.1.
+
+    Parameters
+    ----------
+    scheduler : str, optional
+        Address of a running scheduler (``tcp://host:8786``). Its workers must import this
+        flighttest version and see the output folder. Default: start a LocalCluster of worker
+        processes, one thread each, on the loopback interface, without a dashboard.
+    workers : int, optional
+        Worker processes of the LocalCluster; default: every core.
+    """
+
+    name = "dask"
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None):
+        self.scheduler = scheduler
+        self.workers = workers or os.cpu_count() or 1
+        self._cluster = None
+        self._client = None
+
+    def __enter__(self):
+        import logging
+
+        from distributed import Client, LocalCluster
+
+        if self.scheduler:
+            self._client = Client(self.scheduler, timeout="10s")
+            self.workers = max(1, len(self._client.scheduler_info().get("workers", {})))
+        else:
+            self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                         host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
+            self._client = Client(self._cluster)
+        return self
+
+    def __exit__(self, *exc):
+        try:
+            self._client.close()
+        finally:
+            if self._cluster is not None:
+                self._cluster.close()
+
+    def map_unordered(self, fn, tasks):
+        from distributed import as_completed
+
+        futures = [self._client.submit(fn, *args, pure=False) for args in tasks]
+        index = {f.key: i for i, f in enumerate(futures)}
+        for future in as_completed(futures):
+            if future.status == "error":
+                yield index[future.key], None, future.exception()
+            else:
+                yield index[future.key], future.result(), None
+            future.release()

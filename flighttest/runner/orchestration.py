@@ -1,0 +1,191 @@
+"""``run_campaign``: the points of a campaign through an executor into a run directory.
+
+It reuses the stored points on ``resume``, splits the rest into batches (:mod:`.batches`), hands
+them to the executor (:mod:`.executors`), shows the progress (:mod:`.progress`), writes the
+manifest before and after, the results table in campaign order, and merges the Rerun log.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import functools
+import importlib.metadata
+import multiprocessing
+import os
+import platform
+import shutil
+import sys
+import time
+import uuid
+from concurrent.futures import Future, ProcessPoolExecutor
+from contextlib import ExitStack
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+from .. import __version__
+from ..campaign import Campaign
+from ..evaluate import evaluate_point
+from ..store import RunDirectory
+from .batches import Evaluator, make_batches, run_batch, stored_or_failed
+from .executors import Executor, LocalExecutor
+from .progress import make_progress
+
+__all__ = ["RunOutcome", "run_campaign", "VERSIONED"]
+
+#: Distributions whose versions go into the manifest.
+VERSIONED = ("numpy", "scipy", "pandas", "pyarrow", "pydantic", "pint", "PyYAML", "numba", "dask",
+             "distributed", "rerun-sdk", "matplotlib", "jinja2", "weasyprint", "rich")
+
+
+@dataclass
+class RunOutcome:
+    """What a run produced."""
+
+    run: RunDirectory
+    records: list[dict]  #: every point of the campaign, in campaign order
+    computed: list[str]  #: ids computed in this run
+    reused: list[str]  #: ids taken from an earlier run (``resume``)
+    timings: dict[str, float] = field(default_factory=dict)  #: evaluation time per computed point [s]
+    #: The merge of the Rerun log when it runs in the background: ``.result()`` is the merged file's
+    #: path once it is written (or raises what the merge raised); None when merged already or not logged.
+    rerun_merge: Future | None = None
+
+    @property
+    def failed(self) -> list[str]:
+        """Ids of the points with ``status: error``."""
+        return [r["point_id"] for r in self.records if r["status"] == "error"]
+
+
+def _versions() -> dict[str, str]:
+    versions = {"flighttest": __version__, "python": platform.python_version(), "platform": platform.platform()}
+    for name in VERSIONED:
+        try:
+            versions[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            pass
+    return versions
+
+
+def _lower_priority() -> None:
+    """Run this process after the others (the merge yields to the report it runs beside)."""
+    if hasattr(os, "nice"):
+        os.nice(10)
+
+
+def _now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | None = None, *,
+                 evaluate: Evaluator = evaluate_point, resume: bool = False, force: bool = False,
+                 rerun: bool = False, merge_in_background: bool = False, batch_size: int | None = None,
+                 command: Sequence[str] | None = None, progress_stream=None) -> RunOutcome:
+    """Run every point of ``campaign`` into the run directory ``out_dir``.
+
+    Parameters
+    ----------
+    campaign : Campaign
+        From :func:`flighttest.campaign.load_campaign`.
+    out_dir : str or Path
+        The run directory; refused if it exists, unless ``resume`` or ``force``.
+    executor : Executor, optional
+        Default: a :class:`LocalExecutor` on every core. Entered and left here.
+    evaluate : callable, optional
+        ``evaluate(aircraft, point) -> Evaluation``; must be importable by the workers.
+    resume : bool
+        Reuse the stored points whose input hash matches (failed points are computed again).
+    force : bool
+        Replace an existing run directory.
+    rerun : bool
+        Log every point to Rerun in the workers and merge the parts into ``timehistories.rrd``.
+    merge_in_background : bool
+        Merge in a child process and return at once (:attr:`RunOutcome.rerun_merge`), so that the
+        merge overlaps what the caller does next (the report). Not a thread: the merge holds the GIL.
+    batch_size : int, optional
+        Points per task; default from :func:`make_batches`.
+    command : sequence of str, optional
+        The command line, for the manifest.
+    progress_stream : file, optional
+        Where progress goes (default stderr).
+
+    Returns
+    -------
+    RunOutcome
+    """
+    wall = time.perf_counter()
+    created = not Path(out_dir).exists()
+    run = RunDirectory.prepare(out_dir, force=force, resume=resume)
+    executor = executor or LocalExecutor()
+    previous = run.read_manifest() if resume else None
+    run_id = (previous or {}).get("run_id") or uuid.uuid4().hex
+
+    reused = {}
+    if resume:
+        for point in campaign.points:
+            record = run.reusable(point.point_id, point.input_hash)
+            if record is not None:
+                reused[point.point_id] = record
+    todo = [p for p in campaign.points if p.point_id not in reused]
+
+    records = dict(reused)
+    timings: dict[str, float] = {}
+    with ExitStack() as stack:
+        if todo:
+            try:
+                stack.enter_context(executor)
+            except BaseException:  # e.g. no scheduler at that address: leave no half-made folder
+                if created:
+                    shutil.rmtree(run.path, ignore_errors=True)
+                raise
+        run.copy_inputs(campaign.path, campaign.aircraft_path)
+        manifest = {
+            "format": "flighttest-manifest/1",
+            "run_id": run_id,
+            "title": campaign.title,
+            "campaign": {"path": str(campaign.path), "sha256": campaign.campaign_sha256},
+            "aircraft": {"path": str(campaign.aircraft_path), "sha256": campaign.aircraft_sha256,
+                         "name": campaign.aircraft.name},
+            "versions": _versions(),
+            "input_hashes": {p.point_id: p.input_hash for p in campaign.points},  # campaign order
+            "runs": list((previous or {}).get("runs", [])),
+        }
+        batches = make_batches(todo, executor.workers, batch_size)
+        entry = {"command": list(command) if command is not None else list(sys.argv), "executor": executor.name,
+                 "workers": executor.workers, "batches": len(batches), "started": _now(), "finished": None,
+                 "wall_s": None, "computed": [], "reused": sorted(reused), "failed": [], "timings_s": {}}
+        manifest["runs"].append(entry)
+        run.write_manifest(manifest)
+
+        if rerun and evaluate is evaluate_point:  # the Rerun log shows every run of each search
+            evaluate = functools.partial(evaluate_point, keep_histories=True)
+        # part names unique over the run's sessions (a resumed run keeps the parts of the earlier ones)
+        tasks = [(campaign.aircraft, batch, evaluate, str(run.path),
+                  (run_id, f"part-{len(manifest['runs']):03d}-{i:05d}.ftpart") if rerun else None)
+                 for i, batch in enumerate(batches)]
+        with make_progress(len(todo), progress_stream) as progress:
+            for i, done, exc in executor.map_unordered(run_batch, tasks) if tasks else ():
+                if exc is not None:  # the worker itself failed (killed, out of memory, ...)
+                    done = [stored_or_failed(run, point, exc) for point in batches[i]]
+                for item in done:
+                    records[item["record"]["point_id"]] = item["record"]
+                    timings[item["record"]["point_id"]] = item["seconds"]
+                progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
+    ordered = [records[p.point_id] for p in campaign.points]
+    run.write_results(ordered)
+    merging = None
+    if rerun:
+        from ..rerunlog import merge_parts
+
+        if merge_in_background:
+            pool = ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn"), initializer=_lower_priority)
+            merging = pool.submit(merge_parts, str(run.path), run_id)
+            pool.shutdown(wait=False)  # the pool ends with its one task
+        else:
+            merge_parts(run.path, run_id)
+
+    entry.update(finished=_now(), wall_s=time.perf_counter() - wall, computed=sorted(timings),
+                 failed=sorted(r["point_id"] for r in ordered if r["status"] == "error"),
+                 timings_s=dict(sorted(timings.items())))
+    run.write_manifest(manifest)
+    return RunOutcome(run, ordered, sorted(timings), sorted(reused), timings, merging)
