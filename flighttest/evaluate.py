@@ -1,9 +1,10 @@
 """The physics of one test point: the evaluator the runner calls in its workers.
 
-The runner knows nothing of the physics; it receives an evaluator, a function
-``evaluate(aircraft, point) -> Evaluation``. :func:`evaluate_point` is the real one: V_MCG by the
-aircraft-pilot simulation and the balance method (``flighttest.ground``), V_MCA by the static
-balance (``flighttest.air``). Tests give the runner other evaluators.
+The runner receives an evaluator, a function ``evaluate(aircraft, point) -> Evaluation``.
+:func:`evaluate_point` is the real one: V_MCG by the aircraft-pilot simulation and the balance
+method (``flighttest.ground``), V_MCA by the static balance (``flighttest.air``). Tests give the
+runner other evaluators. (The one piece of physics the runner calls itself is the V_MCA crossover
+mass it stores with each sweep's points, :mod:`flighttest.runner.batches`.)
 """
 
 from __future__ import annotations

@@ -1,12 +1,21 @@
-"""The work of one batch, in a worker: evaluate its points and store each record; and the batching."""
+"""The work of one batch, in a worker: evaluate its points, store each record, and the batching.
+
+A point's record (``docs/contracts.md``, "Point record") holds its conditions, the evaluation's
+results and, for a V_MCA point, the mass at which the rudder-limited and aileron-limited branches
+of its conditions cross (:func:`flighttest.air.crossover_mass`), stored so that the report reads
+it rather than calling the physics. The crossover depends on the conditions without the mass: a
+batch computes it once per such set (once per sweep), not once per weight.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import time
 from typing import Callable, Sequence
 
+from ..air import crossover_mass
 from ..aircraft import Aircraft
 from ..campaign import TestPoint
 from ..evaluate import Evaluation
@@ -24,8 +33,12 @@ MAX_BATCH = {"vmcg": 8, "vmca": 500}
 BATCHES_PER_WORKER = 8
 
 
-def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: str | None = None) -> dict:
-    """The stored record of one point (``docs/contracts.md``, "Point record")."""
+def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: str | None = None,
+                 crossover: float | None = None) -> dict:
+    """The stored record of one point (``docs/contracts.md``, "Point record").
+
+    ``crossover`` is the crossover mass of a V_MCA point's conditions [kg], or None.
+    """
     return {
         "point_id": point.point_id,
         "kind": point.kind,
@@ -36,9 +49,21 @@ def point_record(point: TestPoint, evaluation: Evaluation | None = None, error: 
         "vmcg": evaluation.vmcg.to_dict() if evaluation and evaluation.vmcg else None,
         "balance": evaluation.balance.to_dict() if evaluation and evaluation.balance else None,
         "vmca": evaluation.vmca.to_dict() if evaluation and evaluation.vmca else None,
+        "crossover_mass": crossover,
         "reference": point.reference,
         "error": error,
     }
+
+
+def _crossover(aircraft: Aircraft, point: TestPoint, known: dict) -> float | None:
+    """The crossover mass [kg] of a V_MCA point, from ``known`` (conditions without the mass ->
+    mass) when its sweep has one already; None for a V_MCG point."""
+    if point.kind != "vmca":
+        return None
+    sweep = dataclasses.replace(point.conditions, mass=0.0)  # crossover_mass ignores the mass
+    if sweep not in known:
+        known[sweep] = crossover_mass(aircraft, point.conditions)
+    return known[sweep]
 
 
 def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluator, out_dir: str,
@@ -60,11 +85,12 @@ def run_batch(aircraft: Aircraft, points: Sequence[TestPoint], evaluate: Evaluat
     """
     run = RunDirectory(out_dir)
     done, evaluations = [], []
+    crossovers: dict = {}
     for point in points:
         start = time.perf_counter()
         try:
             evaluation = evaluate(aircraft, point)
-            record = point_record(point, evaluation)
+            record = point_record(point, evaluation, crossover=_crossover(aircraft, point, crossovers))
         except Exception as exc:  # a numerical failure of one point must not stop the others
             evaluation, record = None, point_record(point, error=f"{type(exc).__name__}: {exc}")
         seconds = time.perf_counter() - start

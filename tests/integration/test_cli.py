@@ -136,6 +136,9 @@ def test_run_b747_vmca(tmp_path):
     assert len(results) == 101
     assert set(results["branch"]) <= {"rudder_limited", "aileron_limited"}
     assert results["vmca_mps"].notna().all() and results["vmcg_mps"].isna().all()
+    records = [json.loads(p.read_text()) for p in (out / "points").glob("*.json")]
+    (crossover,) = {r["crossover_mass"] for r in records}  # one sweep, one crossover, stored with each point
+    assert results["weight_kg"].min() < crossover < results["weight_kg"].max()
 
 
 def fails_above_50_t(aircraft, point):

@@ -100,3 +100,24 @@ def test_dask_local_cluster_gives_the_local_results(tmp_path):
     dask = run_campaign(c, tmp_path / "dask", DaskExecutor(None, 2), evaluate=fake_vmca)
     assert (tmp_path / "local" / "results.csv").read_bytes() == (tmp_path / "dask" / "results.csv").read_bytes()
     assert local.failed == dask.failed
+
+
+def test_vmca_records_carry_the_crossover_mass_computed_once_per_sweep(tmp_path, monkeypatch):
+    import flighttest.runner.batches as batches
+    from flighttest.air import crossover_mass
+
+    calls = []
+    monkeypatch.setattr(batches, "crossover_mass", lambda ac, cond: calls.append(cond) or crossover_mass(ac, cond))
+    path = tmp_path / "c.yaml"
+    path.write_text(f"format: flighttest-campaign/1\ntitle: t\naircraft: {B747}\n"
+                    "matrices:\n  - {kind: vmca, weight: [400000 lb, 500000 lb, 700000 lb], bank: [3 deg, 5 deg]}\n")
+    c = load_campaign(path)
+    (tmp_path / "out" / "points").mkdir(parents=True)
+    done = run_batch(c.aircraft, c.points, fake_vmca, str(tmp_path / "out"))
+    assert len(calls) == 2  # one per bank angle, not one per weight
+    assert all(d["record"]["crossover_mass"] > 0 for d in done if d["record"]["status"] == "ok")
+    for point, item in zip(c.points, done):
+        if item["record"]["status"] == "error":  # the 700,000 lb points of fake_vmca
+            assert item["record"]["crossover_mass"] is None
+        else:
+            assert item["record"]["crossover_mass"] == crossover_mass(c.aircraft, point.conditions)
