@@ -8,11 +8,10 @@ id, kind, label, conditions) and exits 0.
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 
 from ..campaign import Campaign, load_campaign
-from ..units import from_si
+from ..columns import CONDITIONS, format_value
 from . import help_text
 
 __all__ = ["add_parser", "run", "matrix_rows"]
@@ -27,38 +26,14 @@ def add_parser(subparsers) -> None:
     parser.set_defaults(handler=run)
 
 
-#: Table columns: header, record key, format of the value.
-_COLUMNS = (
-    ("weight", "weight_kg", lambda x: f"{x / 1000:.3f} t"),
-    ("CG", "cg_mac_percent", lambda x: f"{x:.1f} % MAC"),
-    ("altitude", "altitude_m", lambda x: f"{from_si(x, 'ft'):.0f} ft"),
-    ("ISA dev", "delta_isa_K", lambda x: f"{x:+.1f} K"),
-    ("failed engine", "failed_engine_requested", str),
-    ("t_pd", "t_pd_s", lambda x: f"{x:g} s"),
-    ("wind", "wind_speed_mps", lambda x: f"{from_si(x, 'kt'):.1f} kt"),
-    ("from", "wind_from_deg", lambda x: f"{x:.0f} deg"),
-    ("friction", "rolling_friction", lambda x: f"{x:g}"),
-    ("nose wheel", "nose_wheel", str),
-    ("V_R", "rotation_speed_mps", lambda x: f"{from_si(x, 'kt'):.1f} kt"),
-    ("limit", "deviation_limit_m", lambda x: f"{x:g} m"),
-    ("at", "deviation_at", str),
-    ("bank", "bank_deg", lambda x: f"{x:g} deg"),
-    ("thrust", "thrust_N", lambda x: f"{x / 1000:.1f} kN"),
-)
-
-
 def matrix_rows(campaign: Campaign) -> tuple[list[str], list[list[str]]]:
-    """Header and rows of the matrix table (only the columns some point uses), as plain text."""
+    """Header and rows of the matrix table, in campaign order, as plain text: the condition columns
+    of :mod:`flighttest.columns` that some point uses, each in its display unit."""
     records = [p.conditions_record() for p in campaign.points]
-    used = [c for c in _COLUMNS if any(r.get(c[1]) is not None for r in records)]
-    header = ["#", "point id", "kind", "label"] + [c[0] for c in used]
-    rows = []
-    for i, (point, record) in enumerate(zip(campaign.points, records), 1):
-        cells = [str(i), point.point_id, point.kind, point.label]
-        for _, key, fmt in used:
-            value = record.get(key)
-            cells.append("" if value is None or (isinstance(value, float) and math.isnan(value)) else fmt(value))
-        rows.append(cells)
+    used = [c for c in CONDITIONS if any(r.get(c.name) is not None for r in records)]
+    header = ["#", "point id", "kind", "label"] + [c.label for c in used]
+    rows = [[str(i), point.point_id, point.kind, point.label] + [format_value(c.name, record.get(c.name)) for c in used]
+            for i, (point, record) in enumerate(zip(campaign.points, records), 1)]
     return header, rows
 
 

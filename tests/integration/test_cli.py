@@ -12,7 +12,10 @@ import pytest
 
 import flighttest.cli.run as cli_run
 from flighttest import __version__, rerunlog
+from flighttest.campaign import load_campaign
 from flighttest.cli import SUBCOMMANDS, main
+from flighttest.cli.check import matrix_rows
+from flighttest.columns import format_value
 from flighttest.runner import run_campaign
 from flighttest.store import RESULT_COLUMNS
 
@@ -63,6 +66,15 @@ def test_check_prints_the_expanded_matrix(capsys):
     out = capsys.readouterr().out
     assert len(set(re.findall(r"vmca-[0-9a-f]{10}", out))) == 101
     assert "101 points (101 vmca)" in out and "640000 lb" in out
+
+
+def test_check_lists_the_points_in_campaign_order_in_the_registry_units():
+    campaign = load_campaign(CAMPAIGNS / "huang2011-table1.yaml")
+    header, rows = matrix_rows(campaign)
+    assert [row[1] for row in rows] == [p.point_id for p in campaign.points]
+    assert [row[header.index("t_pd")] for row in rows] == ["1.00 s", "1.50 s", "2.00 s", "2.50 s"]  # Table 1's rows
+    assert rows[0][header.index("V_R")] == format_value("rotation_speed_mps", campaign.aircraft.takeoff.rotation_speed)
+    assert rows[0][header.index("V_R")].endswith(" kt")
 
 
 def test_bad_corpus_is_large_enough():
