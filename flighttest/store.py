@@ -24,7 +24,7 @@ import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 import numpy as np
 import pandas as pd
@@ -35,6 +35,7 @@ from .columns import COLUMNS, RESULT_COLUMNS, result_row
 __all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
+
 
 def jsonable(value: Any) -> Any:
     """Plain JSON data: numpy scalars to Python, non-finite floats to None, tuples to lists."""
@@ -59,34 +60,27 @@ def _umask() -> int:
 _FILE_MODE = 0o666 & ~_umask()
 
 
-def _temporary(path: Path) -> tuple[int, str]:
+def _atomic(path: Path, write: Callable[[str], None]) -> None:
+    """``write(tmp)`` to a temporary file in ``path``'s folder, then :func:`os.replace` it to ``path``."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.fchmod(fd, _FILE_MODE)
-    return fd, tmp
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def atomic_write(path: Path, data: bytes | str) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder and :func:`os.replace`."""
-    path = Path(path)
-    fd, tmp = _temporary(path)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data.encode() if isinstance(data, str) else data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    payload = data.encode() if isinstance(data, str) else data
+    _atomic(Path(path), lambda tmp: Path(tmp).write_bytes(payload))
 
 
 def _atomic_parquet(frame: pd.DataFrame, path: Path) -> None:
-    fd, tmp = _temporary(path)
-    os.close(fd)
-    try:
-        frame.to_parquet(tmp, index=False)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _atomic(path, lambda tmp: frame.to_parquet(tmp, index=False))
 
 
 class RunDirectory:
