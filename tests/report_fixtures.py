@@ -16,10 +16,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from flighttest.constants import G0
 from flighttest.results import TimeHistory
-
-KT = 1852.0 / 3600.0  # m/s per knot (exact)
-LB = 0.45359237  # kg per pound (exact)
+from flighttest.units import KNOT, POUND
 
 #: HUANG 2011 Table 1: t_pd [s] -> dynamic V_MCG [m/s] (None: not demonstrable).
 TABLE1 = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1, 2.5: None}
@@ -149,7 +148,7 @@ def _vmcg_record(t_pd: float, V_mcg: float | None, *, weight_kg: float = 54e3, c
                  altitude_m: float = 0.0, limit: float = 9.0) -> dict:
     conditions = {
         "weight_kg": weight_kg, "cg_mac_percent": cg, "altitude_m": altitude_m, "delta_isa_K": 0.0,
-        "t_pd_s": t_pd, "failed_engine": "right_outboard", "wind_speed_mps": 0.0, "wind_from_deg": 0.0,
+        "t_pd_s": t_pd, "failed_engine_requested": "right_outboard", "wind_speed_mps": 0.0, "wind_from_deg": 0.0,
         "deviation_limit_m": limit,
     }
     runs = _search_runs(V_mcg, t_pd, limit)
@@ -177,22 +176,22 @@ def _vmcg_record(t_pd: float, V_mcg: float | None, *, weight_kg: float = 54e3, c
 
 def _vmca_record(weight_lb: float) -> dict:
     """A VMCAv1-like record: rudder-limited below 600,000 lb, aileron-limited above."""
-    w = weight_lb * LB
+    w = weight_lb * POUND
     conditions = {"weight_kg": w, "altitude_m": 0.0, "delta_isa_K": 0.0, "bank_deg": 5.0,
-                  "failed_engine": "right_outboard"}
+                  "failed_engine_requested": "right_outboard"}
     rudder_limited = weight_lb <= 600e3
     v_stall_kt = 118.0 * math.sqrt(weight_lb / 440e3)
     v_kt = 163.0 - 0.00006 * (weight_lb - 440e3) if rudder_limited else 118.0 + 0.0002 * (weight_lb - 600e3)
     v_kt = max(v_kt, 1.09 * v_stall_kt) if not rudder_limited else v_kt
     vmca = {
         "status": "ok", "branch": "rudder_limited" if rudder_limited else "aileron_limited",
-        "V_mca_tas": v_kt * KT, "V_mca_cas": v_kt * KT, "V_mca_eas": v_kt * KT,
+        "V_mca_tas": v_kt * KNOT, "V_mca_cas": v_kt * KNOT, "V_mca_eas": v_kt * KNOT,
         "beta": math.radians(-2.0 - 4.0 * (weight_lb - 440e3) / 200e3),
         "delta_r": math.radians(15.0 if rudder_limited else 14.0),
         "delta_a": math.radians(-10.0 - 15.0 * (weight_lb - 440e3) / 160e3 if rudder_limited else -25.0),
-        "V_stall_tas": v_stall_kt * KT, "V_stall_cas": v_stall_kt * KT,
+        "V_stall_tas": v_stall_kt * KNOT, "V_stall_cas": v_stall_kt * KNOT,
         "ratio_to_stall": v_kt / v_stall_kt, "meets_113_vsr": v_kt <= 1.13 * v_stall_kt,
-        "failed_engine": "right_outboard", "thrust": 50e3 * 4.4482216152605, "reason": "",
+        "failed_engine": "right_outboard", "thrust": 50e3 * POUND * G0, "reason": "",  # thrust: 50,000 lbf
     }
     point_id = _point_id("vmca", conditions)
     return {"point_id": point_id, "kind": "vmca", "status": "ok", "input_hash": point_id[5:],
@@ -210,7 +209,7 @@ def _results_row(record: dict) -> dict:
                    d_max_m=v.get("d_max"))
     else:
         v = record["vmca"] or {}
-        row.update(vmca_mps=v.get("V_mca_tas"), vmca_kt=v["V_mca_tas"] / KT if v.get("V_mca_tas") else None,
+        row.update(vmca_mps=v.get("V_mca_tas"), vmca_kt=v["V_mca_tas"] / KNOT if v.get("V_mca_tas") else None,
                    branch=v.get("branch"), beta_deg=math.degrees(v.get("beta") or 0.0),
                    rudder_deg=math.degrees(v.get("delta_r") or 0.0),
                    aileron_deg=math.degrees(v.get("delta_a") or 0.0), vstall_mps=v.get("V_stall_tas"))

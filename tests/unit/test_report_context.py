@@ -8,10 +8,12 @@ import pytest
 import report_fixtures as fx
 
 from flighttest.errors import InputError
-from flighttest.report.context import DETAIL_MAX, build_context, governing_points
+from flighttest.columns import COLUMNS
+from flighttest.report.conditions import condition_columns
+from flighttest.report.context import build_context
+from flighttest.report.vmcg import DETAIL_MAX, governing_points
 from flighttest.store import read_run
-
-KT = 1852.0 / 3600.0
+from flighttest.units import FOOT, KNOT
 
 
 @pytest.fixture(scope="module")
@@ -33,14 +35,14 @@ def test_table1_rows_follow_t_pd_with_dynamic_balance_and_difference(context):
             assert row["status"] == "ok"
             assert row["diff_mps"] == pytest.approx(v - fx.BALANCE_VMCG)
             # knots are exact conversions of the CAS in m/s (1 kt = 1852/3600 m/s)
-            assert row["dynamic_kt"] == pytest.approx(v / KT, rel=1e-12)
-            assert row["diff_kt"] == pytest.approx((v - fx.BALANCE_VMCG) / KT, rel=1e-9)
+            assert row["dynamic_kt"] == pytest.approx(v / KNOT, rel=1e-12)
+            assert row["diff_kt"] == pytest.approx((v - fx.BALANCE_VMCG) / KNOT, rel=1e-9)
 
 
 def test_criteria_give_limits_and_the_governing_vef(context):
     c = context["criteria"]
     assert c["deviation_limits_m"] == [9.0]
-    assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / 0.3048)
+    assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / FOOT)
     assert c["pedal_force_N"] == 667.0 and c["pedal_force_lbf"] == pytest.approx(149.95, abs=0.01)
     assert c["banks_deg"] == [5.0] and c["vsr_factor"] == 1.13
     assert c["vef_min_mps"] == 50.1  # 25.107(e): V_EF >= the highest V_MCG
@@ -102,6 +104,24 @@ def test_matrix_summaries_and_governing_points(tmp_path):
     assert g["status"] == "ok" and g["n_points"] == 6
     assert g["vmcg_mps"] == pytest.approx(round(30.0 + 0.1 * (20.0 - 25.0) - 2e-4 * (45e3 - 54e3), 1))  # lightest, aftmost CG
     assert len(ctx["details"]) <= DETAIL_MAX
+
+
+def test_conditions_take_label_unit_digits_and_order_from_the_registry():
+    def rec(t_pd):
+        # in no registry order, with a key the registry does not know
+        return {"conditions": {"my_factor": 1.25, "t_pd_s": t_pd, "altitude_m": 3048.0, "temperature_K": 268.338,
+                               "weight_kg": 5e4}}
+
+    varying, constant = condition_columns([rec(1.0), rec(2.0)])
+    assert varying == [{"key": "t_pd_s", "label": "t_pd", "unit": "s", "digits": 2}]
+    assert [c["key"] for c in constant] == ["weight_kg", "altitude_m", "temperature_K", "my_factor"]
+    registry = {c.name: c for c in COLUMNS}
+    for c in constant[:3]:
+        col = registry[c["key"]]
+        assert (c["label"], c["unit"], c["digits"]) == (col.label, col.display_unit, col.digits)
+    assert constant[1]["value"] == pytest.approx(10_000.0) and constant[2]["value"] == pytest.approx(-4.812)
+    # an unknown key: its own name, unconverted
+    assert constant[3] == {"key": "my_factor", "label": "my_factor", "unit": "", "digits": 3, "value": 1.25}
 
 
 def test_governing_point_is_highest_vmcg_per_configuration():

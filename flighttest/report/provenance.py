@@ -1,0 +1,125 @@
+"""Where a report's numbers come from: the aircraft values as given and as used, the campaign
+title, the input hashes and the manifest of the run, all read from the run directory."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..aircraft import load_aircraft
+from ..errors import InputError
+from ..units import DIMENSIONS, UnitError, registry
+
+__all__ = ["MANIFEST_ITEMS_MAX", "aircraft", "campaign_title", "hashes", "manifest_rows"]
+
+#: Longest manifest table or list shown in full in the report.
+MANIFEST_ITEMS_MAX = 12
+
+
+def _si_unit(text: str) -> str:
+    """The SI unit flighttest stores a quantity string in (``"150 kt"`` -> ``"m/s"``).
+
+    pint counts angles as dimensionless, so the power of the angle units is read from the
+    string's units and the rest matched against :data:`flighttest.units.DIMENSIONS`.
+    """
+    ureg = registry()
+    try:
+        quantity = ureg.Quantity(text.replace("^", "**"))
+    except Exception:  # noqa: BLE001 - not a quantity string: shown as given
+        return ""
+    if not isinstance(quantity, ureg.Quantity):
+        return ""
+    angle_power = sum(p for u, p in quantity.unit_items() if u in ("degree", "radian", "arcminute", "arcsecond"))
+    if angle_power:
+        return {1: "rad", -1: "1/rad"}.get(angle_power, f"rad^{angle_power:g}")
+    if quantity.dimensionless:
+        return ""
+    for name, (unit, _) in DIMENSIONS.items():
+        if name != "temperature_difference" and unit and ureg.Quantity(1.0, unit).dimensionality == quantity.dimensionality:
+            return unit.replace("**", "^")
+    return ""
+
+
+def _flatten(data: Any, prefix: str = "") -> list[tuple[str, Any]]:
+    if isinstance(data, dict):
+        return [item for k, v in data.items() for item in _flatten(v, f"{prefix}.{k}" if prefix else str(k))]
+    if isinstance(data, list) and data and all(isinstance(v, dict) for v in data):
+        return [item for i, v in enumerate(data) for item in _flatten(v, f"{prefix}.{i}")]
+    return [(prefix, data)]
+
+
+def aircraft(out: Path) -> dict:
+    """The aircraft file as stored with the run: each value as given and as used (SI).
+
+    Returns
+    -------
+    dict
+        ``stored``, ``name``, ``description``, ``rows`` (``section``, ``name``, ``given``, ``si``,
+        ``unit``) and ``problem`` (why the file could not be read as an aircraft, or ``""``).
+    """
+    path = out / "aircraft.yaml"
+    if not path.is_file():
+        return {"stored": False, "name": None, "description": "", "rows": [], "problem": "no aircraft.yaml in the run directory"}
+    raw = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    try:
+        model = load_aircraft(path).model_dump()
+        problem = ""
+    except (InputError, UnitError) as exc:
+        model, problem = {}, str(exc)
+    used = dict(_flatten(model))
+    rows = []
+    for key, given in _flatten(raw):
+        if key in ("format", "name", "description"):
+            continue
+        si = used.get(key)
+        if isinstance(given, list):
+            unit = _si_unit(str(given[0])) if given and isinstance(given[0], str) else ""
+            given = ", ".join(str(g) for g in given)
+        else:
+            unit = _si_unit(given) if isinstance(given, str) else ""
+        if isinstance(si, list):
+            si = ", ".join(f"{v:.6g}" for v in si)
+        section, _, name = key.partition(".")
+        rows.append({"section": section, "name": name or section, "given": given, "si": si, "unit": unit})
+    return {"stored": True, "name": raw.get("name"), "description": raw.get("description", ""), "rows": rows,
+            "problem": problem}
+
+
+def campaign_title(out: Path, manifest: dict) -> str:
+    """The title of the stored campaign file, else of the manifest, else the run directory's name."""
+    path = out / "campaign.yaml"
+    if path.is_file():
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        except yaml.YAMLError:
+            data = None
+        if isinstance(data, dict) and data.get("title"):
+            return str(data["title"])
+    return str(manifest.get("title") or manifest.get("campaign", {}).get("title") or out.name)
+
+
+def hashes(manifest: dict) -> list[dict]:
+    """Input-file hashes and the run id for the cover (the per-point hashes stay in the manifest)."""
+    out = [{"name": f"{k} sha256", "value": str(manifest[k]["sha256"])}
+           for k in ("campaign", "aircraft") if isinstance(manifest.get(k), dict) and manifest[k].get("sha256")]
+    if manifest.get("run_id"):
+        out.append({"name": "run id", "value": str(manifest["run_id"])})
+    return out
+
+
+def manifest_rows(data: Any, prefix: str = "") -> list[dict]:
+    """The manifest flattened to key/value rows; long tables and lists (per-point hashes and
+    timings) are summarised, they stay in manifest.json."""
+    if isinstance(data, dict) and len(data) > MANIFEST_ITEMS_MAX:
+        return [{"key": prefix, "value": f"{len(data)} entries (see manifest.json)"}]
+    if isinstance(data, list) and len(data) > MANIFEST_ITEMS_MAX:
+        return [{"key": prefix, "value": f"{len(data)} items (see manifest.json)"}]
+    if isinstance(data, dict):
+        return [row for k, v in data.items() for row in manifest_rows(v, f"{prefix}.{k}" if prefix else str(k))]
+    if isinstance(data, list) and any(isinstance(v, (dict, list)) for v in data):
+        return [row for i, v in enumerate(data) for row in manifest_rows(v, f"{prefix}.{i}")]
+    if isinstance(data, list):
+        return [{"key": prefix, "value": " ".join(str(v) for v in data) if prefix.endswith("command") else ", ".join(str(v) for v in data)}]
+    return [{"key": prefix, "value": data}]

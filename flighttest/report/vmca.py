@@ -1,0 +1,151 @@
+"""V_MCA summaries of the report: one sweep against weight per configuration, its branches and
+the weight where they cross (Cavanaugh 2004, Figure 2)."""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from pathlib import Path
+
+from ..aircraft import load_aircraft
+from ..columns import display
+from ..errors import InputError
+from ..units import KNOT, POUND
+from .conditions import condition_columns, configuration, in_unit, result
+
+__all__ = ["vmca"]
+
+_BRANCHES = ("rudder_limited", "aileron_limited")
+# Conditions that vary along one sweep (the OAT follows from the altitude and the ISA deviation).
+_ALONG_SWEEP = ("weight_kg", "temperature_K")
+
+
+def _row(record: dict) -> dict:
+    """One weight of a sweep; the V_MCA values only where a solution was found."""
+    v = record.get("vmca") or {}
+    ok = record["status"] == "ok" and v.get("status", "ok") == "ok"
+
+    def solved(name: str):
+        return result(name, record) if ok else None
+
+    w = record["conditions"].get("weight_kg")
+    return {
+        "point_id": record["point_id"], "status": record["status"] if ok else (v.get("status") or record["status"]),
+        "reason": v.get("reason") or record.get("error") or "",
+        "weight_kg": w, "weight_lb": in_unit(w, POUND),
+        "branch": solved("branch"),
+        "vmca_ktas": solved("vmca_kt"),
+        "vmca_kcas": solved("vmca_cas_kt"),
+        "vmca_cas_mps": solved("vmca_cas_mps"),
+        "vstall_ktas": result("vstall_kt", record),
+        "vstall_kcas": in_unit(v.get("V_stall_cas"), KNOT),
+        "ratio_to_stall": solved("vmca_to_vstall"),
+        "meets_113_vsr": solved("meets_113_vsr"),
+        "beta_deg": solved("beta_deg"),
+        "rudder_deg": solved("rudder_deg"),
+        "aileron_deg": solved("aileron_deg"),
+        "thrust_kN": display("asymmetric_thrust_N", result("asymmetric_thrust_N", record)),
+        "vmca_tas_mps": solved("vmca_mps"),
+        "vstall_tas_mps": result("vstall_mps", record),
+        "vstall_cas_mps": v.get("V_stall_cas"),
+    }
+
+
+def _branch(name: str, rows: list[dict]) -> dict:
+    """The weights, V_MCA and V_MCA / V_S ranges of one branch."""
+    def span(key: str) -> tuple:
+        return min(r[key] for r in rows), max(r[key] for r in rows)
+
+    (w_min_lb, w_max_lb), (w_min_kg, w_max_kg) = span("weight_lb"), span("weight_kg")
+    (v_min, v_max), (ratio_min, ratio_max) = span("vmca_kcas"), span("ratio_to_stall")
+    return {"branch": name, "n_points": len(rows), "weight_min_lb": w_min_lb, "weight_max_lb": w_max_lb,
+            "weight_min_kg": w_min_kg, "weight_max_kg": w_max_kg, "vmca_min_kcas": v_min, "vmca_max_kcas": v_max,
+            "ratio_min": ratio_min, "ratio_max": ratio_max}
+
+
+def _crossover(rows: list[dict], records: list[dict], aircraft_path: Path) -> dict | None:
+    """Where the branches cross: between the heaviest weight of the lighter branch and the
+    lightest of the heavier one, and the exact crossover mass when known; None when one branch
+    governs every weight computed."""
+    ok_rows = [row for row in rows if row["branch"]]
+    for a, b in zip(ok_rows, ok_rows[1:]):
+        if a["branch"] != b["branch"]:
+            exact = _exact_crossover(records[0]["conditions"], aircraft_path)
+            return {"below_kg": a["weight_kg"], "above_kg": b["weight_kg"],
+                    "below_lb": a["weight_lb"], "above_lb": b["weight_lb"],
+                    "below_branch": a["branch"], "above_branch": b["branch"],
+                    "exact_kg": exact, "exact_lb": in_unit(exact, POUND)}
+    return None
+
+
+def _exact_crossover(conditions: dict, aircraft_path: Path) -> float | None:
+    """Crossover mass [kg] of the branches by the closed form of :func:`flighttest.air.crossover_mass`.
+
+    A direct solve of eqs 1-3 with both surfaces at their limits, from the stored aircraft file and
+    the point's conditions (not a recomputation of any point); None when it cannot be evaluated.
+    """
+    from ..air import crossover_mass
+    from ..conditions import AirConditions
+
+    try:
+        aircraft = load_aircraft(aircraft_path)
+        thrust = conditions.get("thrust_N")
+        cond = AirConditions(
+            mass=conditions["weight_kg"], bank=math.radians(conditions.get("bank_deg", 5.0)),
+            altitude=conditions.get("altitude_m", 0.0), delta_isa=conditions.get("delta_isa_K", 0.0),
+            failed_engine=conditions.get("failed_engine_requested") or conditions.get("failed_engine") or "critical",
+            thrust=thrust,
+        )
+        return crossover_mass(aircraft, cond)
+    except (InputError, KeyError, ValueError):
+        return None
+
+
+def _sweep(records: list[dict], aircraft_path: Path) -> dict:
+    """One V_MCA sweep: the points of one configuration (all conditions but weight equal)."""
+    rows = [_row(r) for r in sorted(records, key=lambda r: r["conditions"].get("weight_kg", 0.0))]
+    branches = [_branch(name, sel) for name in _BRANCHES if (sel := [row for row in rows if row["branch"] == name])]
+    ok_rows = [row for row in rows if row["branch"]]
+    constant = [c for c in condition_columns(records)[1] if c["key"] != "weight_kg"]
+    return {
+        "conditions": constant,
+        "rows": rows,
+        "branches": branches,
+        "crossover": _crossover(rows, records, aircraft_path),
+        "n_fail_113": sum(1 for row in rows if row["meets_113_vsr"] is False),
+        "n_no_solution": sum(1 for row in rows if row["branch"] is None),
+        "max_vmca_kcas": max((row["vmca_kcas"] for row in ok_rows), default=None),
+        # the columns of flighttest.air.vmca_sweep, which plot_vmca_weight draws
+        "sweep": [
+            {"weight_kg": row["weight_kg"], "weight_lb": row["weight_lb"], "branch": row["branch"],
+             "vmca_tas_mps": row["vmca_tas_mps"], "vmca_kt": row["vmca_ktas"], "vmca_cas_mps": row["vmca_cas_mps"],
+             "beta_deg": row["beta_deg"], "rudder_deg": row["rudder_deg"], "aileron_deg": row["aileron_deg"],
+             "vstall_tas_mps": row["vstall_tas_mps"], "vstall_kt": row["vstall_ktas"],
+             "vstall_cas_mps": row["vstall_cas_mps"],
+             "ratio_to_stall": row["ratio_to_stall"], "meets_113_vsr": row["meets_113_vsr"],
+             "status": "ok" if row["branch"] else "no_solution", "reason": row["reason"]}
+            for row in rows
+        ],
+    }
+
+
+def vmca(records: list[dict], aircraft_path: Path) -> list[dict]:
+    """The V_MCA sweeps of a campaign, one per configuration (conditions other than weight).
+
+    Parameters
+    ----------
+    records : list of dict
+        V_MCA point records.
+    aircraft_path : Path
+        The aircraft file stored in the run directory.
+
+    Returns
+    -------
+    list of dict
+        Per sweep: its constant ``conditions``, a row per weight, the ``branches``, the
+        ``crossover`` and the ``sweep`` table that :func:`flighttest.report.figures_vmca.plot_vmca_weight` draws.
+    """
+    groups: dict[tuple, list[dict]] = defaultdict(list)
+    for r in records:
+        groups[configuration(r, ignore=lambda key: key in _ALONG_SWEEP)].append(r)
+    return [_sweep(group, aircraft_path) for _, group in sorted(groups.items())]
