@@ -1,13 +1,15 @@
 """Synthetic run directories in the documented format (docs/contracts.md), for the report tests.
 
 The numbers imitate HUANG 2011 Table 1 (V_MCG 34.0, 39.8, 50.1 m/s for t_pd = 1, 1.5, 2 s; no
-window at 2.5 s; balance V_MCG 42.2 m/s with beta_k = 4.3 deg) and a few VMCAv1 747-100 weights.
+window at 2.5 s; balance V_MCG 42.2 m/s with beta_k = 4.3 deg) and a few VMCAv1 747-100 weights,
+whose records carry the crossover mass the runner stores (:func:`crossover_mass_747`).
 The time histories are smooth shapes of the right kind (a yaw away from the failed engine, a
 recovery to parallel), not a simulation: they exercise the report, not the physics.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
@@ -24,6 +26,7 @@ from flighttest.units import KNOT, POUND
 TABLE1 = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1, 2.5: None}
 BALANCE_VMCG = 42.2  # [m/s], HUANG 2011 Table 1, third row
 BALANCE_BETA_K_DEG = 4.3  # [deg]
+AIRCRAFT_747 = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "b747-100.yaml"
 
 AIRCRAFT_YAML = """\
 format: flighttest-aircraft/1
@@ -174,12 +177,25 @@ def _vmcg_record(t_pd: float, V_mcg: float | None, *, weight_kg: float = 54e3, c
     }
 
 
+@functools.cache
+def crossover_mass_747() -> float:
+    """Crossover mass [kg] of the VMCAv1 747-100 case (right outboard engine out, 5 deg bank, sea
+    level ISA) by :func:`flighttest.air.crossover_mass`, as the runner stores it in each V_MCA
+    record (``crossover_mass``); about 586,700 lb."""
+    from flighttest.air import crossover_mass
+    from flighttest.aircraft import load_aircraft
+    from flighttest.conditions import AirConditions
+
+    conditions = AirConditions(mass=1.0, bank=math.radians(5.0), failed_engine="right_outboard")  # mass not used
+    return crossover_mass(load_aircraft(AIRCRAFT_747), conditions)
+
+
 def _vmca_record(weight_lb: float) -> dict:
-    """A VMCAv1-like record: rudder-limited below 600,000 lb, aileron-limited above."""
+    """A VMCAv1-like record: rudder-limited below the crossover mass, aileron-limited above."""
     w = weight_lb * POUND
     conditions = {"weight_kg": w, "altitude_m": 0.0, "delta_isa_K": 0.0, "bank_deg": 5.0,
                   "failed_engine_requested": "right_outboard"}
-    rudder_limited = weight_lb <= 600e3
+    rudder_limited = w < crossover_mass_747()
     v_stall_kt = 118.0 * math.sqrt(weight_lb / 440e3)
     v_kt = 163.0 - 0.00006 * (weight_lb - 440e3) if rudder_limited else 118.0 + 0.0002 * (weight_lb - 600e3)
     v_kt = max(v_kt, 1.09 * v_stall_kt) if not rudder_limited else v_kt
@@ -196,7 +212,7 @@ def _vmca_record(weight_lb: float) -> dict:
     point_id = _point_id("vmca", conditions)
     return {"point_id": point_id, "kind": "vmca", "status": "ok", "input_hash": point_id[5:],
             "label": f"W = {weight_lb:,.0f} lb", "conditions": conditions, "vmcg": None, "balance": None,
-            "vmca": vmca, "error": None}
+            "vmca": vmca, "crossover_mass": crossover_mass_747(), "error": None}
 
 
 def _results_row(record: dict) -> dict:

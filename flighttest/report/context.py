@@ -112,7 +112,7 @@ def build_context(out_dir: str | Path) -> dict:
         "details": details,
         "details_left_out": n_left_out,
         "matrix": vmcg.matrix(vmcg_records, vmcg_columns, governing),
-        "vmca": vmca.vmca(vmca_records, out / "aircraft.yaml"),
+        "vmca": vmca.vmca(vmca_records),
         "failed": _failed(records),
         "manifest": provenance.manifest_rows(manifest),
     }

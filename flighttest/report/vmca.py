@@ -3,13 +3,9 @@ the weight where they cross (Cavanaugh 2004, Figure 2)."""
 
 from __future__ import annotations
 
-import math
 from collections import defaultdict
-from pathlib import Path
 
-from ..aircraft import load_aircraft
 from ..columns import display
-from ..errors import InputError
 from ..units import KNOT, POUND
 from .conditions import condition_columns, configuration, in_unit, result
 
@@ -63,14 +59,14 @@ def _branch(name: str, rows: list[dict]) -> dict:
             "ratio_min": ratio_min, "ratio_max": ratio_max}
 
 
-def _crossover(rows: list[dict], records: list[dict], aircraft_path: Path) -> dict | None:
+def _crossover(rows: list[dict], records: list[dict]) -> dict | None:
     """Where the branches cross: between the heaviest weight of the lighter branch and the
-    lightest of the heavier one, and the exact crossover mass when known; None when one branch
-    governs every weight computed."""
+    lightest of the heavier one, and the exact crossover mass when the run stored one; None when
+    one branch governs every weight computed."""
     ok_rows = [row for row in rows if row["branch"]]
     for a, b in zip(ok_rows, ok_rows[1:]):
         if a["branch"] != b["branch"]:
-            exact = _exact_crossover(records[0]["conditions"], aircraft_path)
+            exact = _stored_crossover(records)
             return {"below_kg": a["weight_kg"], "above_kg": b["weight_kg"],
                     "below_lb": a["weight_lb"], "above_lb": b["weight_lb"],
                     "below_branch": a["branch"], "above_branch": b["branch"],
@@ -78,30 +74,14 @@ def _crossover(rows: list[dict], records: list[dict], aircraft_path: Path) -> di
     return None
 
 
-def _exact_crossover(conditions: dict, aircraft_path: Path) -> float | None:
-    """Crossover mass [kg] of the branches by the closed form of :func:`flighttest.air.crossover_mass`.
-
-    A direct solve of eqs 1-3 with both surfaces at their limits, from the stored aircraft file and
-    the point's conditions (not a recomputation of any point); None when it cannot be evaluated.
-    """
-    from ..air import crossover_mass
-    from ..conditions import AirConditions
-
-    try:
-        aircraft = load_aircraft(aircraft_path)
-        thrust = conditions.get("thrust_N")
-        cond = AirConditions(
-            mass=conditions["weight_kg"], bank=math.radians(conditions.get("bank_deg", 5.0)),
-            altitude=conditions.get("altitude_m", 0.0), delta_isa=conditions.get("delta_isa_K", 0.0),
-            failed_engine=conditions.get("failed_engine_requested") or conditions.get("failed_engine") or "critical",
-            thrust=thrust,
-        )
-        return crossover_mass(aircraft, cond)
-    except (InputError, KeyError, ValueError):
-        return None
+def _stored_crossover(records: list[dict]) -> float | None:
+    """The crossover mass [kg] the runner stored in the sweep's records (``crossover_mass``: the
+    closed form of :func:`flighttest.air.crossover_mass` for their conditions, which do not
+    depend on weight); None when the branches do not cross or the run predates the key."""
+    return next((r["crossover_mass"] for r in records if r.get("crossover_mass") is not None), None)
 
 
-def _sweep(records: list[dict], aircraft_path: Path) -> dict:
+def _sweep(records: list[dict]) -> dict:
     """One V_MCA sweep: the points of one configuration (all conditions but weight equal)."""
     rows = [_row(r) for r in sorted(records, key=lambda r: r["conditions"].get("weight_kg", 0.0))]
     branches = [_branch(name, sel) for name in _BRANCHES if (sel := [row for row in rows if row["branch"] == name])]
@@ -111,7 +91,7 @@ def _sweep(records: list[dict], aircraft_path: Path) -> dict:
         "conditions": constant,
         "rows": rows,
         "branches": branches,
-        "crossover": _crossover(rows, records, aircraft_path),
+        "crossover": _crossover(rows, records),
         "n_fail_113": sum(1 for row in rows if row["meets_113_vsr"] is False),
         "n_no_solution": sum(1 for row in rows if row["branch"] is None),
         "max_vmca_kcas": max((row["vmca_kcas"] for row in ok_rows), default=None),
@@ -129,15 +109,13 @@ def _sweep(records: list[dict], aircraft_path: Path) -> dict:
     }
 
 
-def vmca(records: list[dict], aircraft_path: Path) -> list[dict]:
+def vmca(records: list[dict]) -> list[dict]:
     """The V_MCA sweeps of a campaign, one per configuration (conditions other than weight).
 
     Parameters
     ----------
     records : list of dict
         V_MCA point records.
-    aircraft_path : Path
-        The aircraft file stored in the run directory.
 
     Returns
     -------
@@ -148,4 +126,4 @@ def vmca(records: list[dict], aircraft_path: Path) -> list[dict]:
     groups: dict[tuple, list[dict]] = defaultdict(list)
     for r in records:
         groups[configuration(r, ignore=lambda key: key in _ALONG_SWEEP)].append(r)
-    return [_sweep(group, aircraft_path) for _, group in sorted(groups.items())]
+    return [_sweep(group) for _, group in sorted(groups.items())]

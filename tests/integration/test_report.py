@@ -1,6 +1,8 @@
 """The report end to end: HTML and PDF from a run directory, and `flighttest report` through the CLI."""
 
 import re
+import subprocess
+import sys
 
 import pytest
 
@@ -8,6 +10,7 @@ import report_fixtures as fx
 
 from flighttest.cli import main
 from flighttest.report import render_report
+from flighttest.units import POUND
 
 HOSTILE = 'Campaign <script>alert("x")</script> & co'
 
@@ -26,6 +29,21 @@ def test_html_carries_the_table1_comparison(rendered):
     for value in ("34.0", "39.8", "50.1", "42.2", "4.3", "66.1", "77.4", "97.4", "82.0", "-8.2", "+7.9",
                   "not demonstrable"):
         assert value in table
+
+
+def test_html_shows_the_stored_vmca_crossover(rendered):
+    _, paths = rendered
+    html = paths["html"].read_text(encoding="utf-8")
+    m = fx.crossover_mass_747()
+    assert f"exactly {m / POUND:,.0f} lb ({m:,.0f} kg) by the closed-form solution stored with the results" in html
+
+
+def test_the_report_reads_stored_data_and_imports_no_physics(tmp_path):
+    out = fx.huang_table1_run(tmp_path / "run")
+    code = ("import sys; from flighttest.report import render_report; render_report(sys.argv[1], pdf=False); "
+            "print(sorted(m for m in sys.modules if m.split('.')[:2] in (['flighttest', 'air'], ['flighttest', 'ground'])))")
+    done = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"
 
 
 def test_html_is_self_contained(rendered):

@@ -13,7 +13,7 @@ from flighttest.report.conditions import condition_columns
 from flighttest.report.context import build_context
 from flighttest.report.vmcg import DETAIL_MAX, governing_points
 from flighttest.store import read_run
-from flighttest.units import FOOT, KNOT
+from flighttest.units import FOOT, KNOT, POUND
 
 
 @pytest.fixture(scope="module")
@@ -72,7 +72,9 @@ def test_vmca_branches_crossover_and_stall_check(context):
     (group,) = context["vmca"]
     assert [b["branch"] for b in group["branches"]] == ["rudder_limited", "aileron_limited"]
     x = group["crossover"]
-    assert x["below_lb"] == pytest.approx(600e3) and x["above_lb"] == pytest.approx(620e3)
+    assert x["below_lb"] == pytest.approx(560e3) and x["above_lb"] == pytest.approx(600e3)
+    # exactly the number stored in the records (flighttest.air.crossover_mass, computed by the runner)
+    assert x["exact_kg"] == fx.crossover_mass_747() and x["exact_lb"] == fx.crossover_mass_747() / POUND
     rows = group["rows"]
     assert rows[0]["weight_lb"] == pytest.approx(440e3)
     assert rows[0]["vmca_ktas"] == pytest.approx(163.0)
@@ -80,6 +82,25 @@ def test_vmca_branches_crossover_and_stall_check(context):
     assert rows[0]["meets_113_vsr"] is False and rows[-1]["meets_113_vsr"] is True
     assert group["n_fail_113"] == sum(r["meets_113_vsr"] is False for r in rows)
     assert set(group["sweep"][0]) >= {"weight_kg", "weight_lb", "branch", "vmca_kt", "vstall_kt", "status"}
+
+
+@pytest.mark.parametrize("stored", [266_000.0, None, "absent"])
+def test_vmca_crossover_mass_is_read_from_the_records(tmp_path, stored):
+    out = fx.huang_table1_run(tmp_path / "run")
+    for path in (out / "points").glob("*.json"):
+        record = json.loads(path.read_text())
+        if record["kind"] == "vmca":
+            if stored == "absent":
+                del record["crossover_mass"]  # a run stored before the runner wrote the key
+            else:
+                record["crossover_mass"] = stored  # None: the branches do not cross
+            path.write_text(json.dumps(record))
+    (group,) = build_context(out)["vmca"]
+    x = group["crossover"]
+    assert x["below_lb"] == pytest.approx(560e3) and x["above_lb"] == pytest.approx(600e3)  # always shown
+    expected = stored if isinstance(stored, float) else None  # what is stored, not a recomputation
+    assert x["exact_kg"] == expected
+    assert x["exact_lb"] == (None if expected is None else expected / POUND)
 
 
 def test_aircraft_data_as_given_and_in_si(context):
