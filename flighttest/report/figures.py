@@ -1,5 +1,8 @@
 """Report figures (matplotlib, Agg): the HUANG 2011 Fig. 6 panels, the V_MCG search curve, matrix summaries.
 
+The V_MCA figure is in :mod:`.figures_vmca`; :data:`STYLE`, :func:`figure_style` and :func:`to_svg`
+serve both.
+
 Every ``plot_*`` function draws on ``ax`` (a new figure when ``ax`` is None) and returns the axes;
 the ``figure_*`` functions compose them into one figure per report item. Output is deterministic:
 :func:`to_svg` uses a fixed ``svg.hashsalt`` (the figure's name) and no date, so the same run
@@ -25,6 +28,8 @@ import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+from ..units import KNOT  # noqa: E402
+
 __all__ = [
     "STYLE",
     "figure_style",
@@ -37,10 +42,7 @@ __all__ = [
     "figure_vmcg_point",
     "figure_search",
     "figure_matrix",
-    "figure_vmca",
 ]
-
-KT = 1852.0 / 3600.0  # m/s per knot (exact)
 
 #: matplotlib settings of every report figure.
 STYLE = {
@@ -96,7 +98,7 @@ def to_svg(fig: Figure, name: str) -> str:
 
 def _kt_axis(ax, axis: str = "x"):
     """Add knots on the opposite side of a speed axis in m/s."""
-    functions = (lambda v: v / KT, lambda k: k * KT)
+    functions = (lambda v: v / KNOT, lambda k: k * KNOT)
     if axis == "x":
         sec = ax.secondary_xaxis("top", functions=functions)
         sec.set_xlabel("[KCAS]", fontsize=6.5, labelpad=1, loc="right")
@@ -365,21 +367,4 @@ def figure_matrix(matrix: dict) -> Figure:
             plot_vmcg_against(matrix["points"], factor, ax=ax)
         for ax in axes[len(factors):]:
             ax.set_visible(False)
-    return fig
-
-
-def figure_vmca(group: dict) -> Figure:
-    """The VMCAv1 manual's Figure 2 for one V_MCA sweep of the report context.
-
-    Drawn by :func:`flighttest.report.figures_vmca.plot_vmca_weight` (V_MCA of both branches,
-    V_S and 1.13 V_SR against weight, knots true airspeed), with the exact crossover when known.
-    """
-    import pandas as pd
-
-    from .figures_vmca import plot_vmca_weight
-
-    crossover = (group.get("crossover") or {}).get("exact_kg")
-    with figure_style("vmca"):
-        fig = Figure(figsize=(7.0, 3.4), layout="constrained")
-        plot_vmca_weight(pd.DataFrame(group["sweep"]), ax=fig.subplots(), crossover_mass=crossover)
     return fig

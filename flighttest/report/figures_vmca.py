@@ -1,18 +1,21 @@
 """V_MCA against weight (Cavanaugh 2004, Figure 2) for the report.
 
-The figure draws on ``ax`` (a new Agg-backed figure when ``ax`` is None, no pyplot state) and
-returns the axes. Input is the DataFrame of :func:`flighttest.air.vmca_sweep`.
+:func:`plot_vmca_weight` draws on ``ax`` (a new Agg-backed figure when ``ax`` is None, no pyplot
+state) and returns the axes; its input has the columns of :func:`flighttest.air.vmca_sweep`.
+:func:`figure_vmca` draws one sweep of the report context.
 """
 
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator, StrMethodFormatter
 
-__all__ = ["plot_vmca_weight"]
+from ..units import POUND
+from .figures import figure_style
 
-_POUND = 0.45359237  # kg per lb (exact)
+__all__ = ["plot_vmca_weight", "figure_vmca"]
 _BRANCH_STYLE = {
     "rudder_limited": {"label": "V_MCA, rudder limited", "color": "#1f4e79", "marker": "o"},
     "aileron_limited": {"label": "V_MCA, aileron limited", "color": "#d68910", "marker": "s"},
@@ -62,7 +65,7 @@ def plot_vmca_weight(sweep, ax=None, *, weight_unit: str = "lb", crossover_mass:
     ax.plot(weight, v_stall, color="#5d6d7e", linestyle="-", label="V_S (C_L_max)")
     ax.plot(weight, 1.13 * v_stall, color="#c0392b", linestyle="--", label="1.13 V_SR, 25.149(c)")
     if crossover_mass is not None:
-        x = crossover_mass / _POUND if weight_unit == "lb" else crossover_mass
+        x = crossover_mass / POUND if weight_unit == "lb" else crossover_mass
         ax.axvline(x, color="#7f8c8d", linestyle=":", linewidth=1.0, label="branches meet")
     ax.set_xlabel(f"Weight [{weight_unit}]")
     ax.set_ylabel("Airspeed [kt, true]")
@@ -73,3 +76,16 @@ def plot_vmca_weight(sweep, ax=None, *, weight_unit: str = "lb", crossover_mass:
     if title:
         ax.set_title(title)
     return ax
+
+
+def figure_vmca(group: dict) -> Figure:
+    """The VMCAv1 manual's Figure 2 for one V_MCA sweep of the report context.
+
+    Drawn by :func:`plot_vmca_weight` (V_MCA of both branches, V_S and 1.13 V_SR against weight,
+    knots true airspeed), with the exact crossover when the run stored it.
+    """
+    crossover = (group.get("crossover") or {}).get("exact_kg")
+    with figure_style("vmca"):
+        fig = Figure(figsize=(7.0, 3.4), layout="constrained")
+        plot_vmca_weight(pd.DataFrame(group["sweep"]), ax=fig.subplots(), crossover_mass=crossover)
+    return fig

@@ -17,7 +17,8 @@ import pandas as pd
 from markupsafe import Markup
 
 from .context import build_context
-from .figures import figure_matrix, figure_search, figure_vmca, figure_vmcg_point, to_svg
+from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
+from .figures_vmca import figure_vmca
 
 __all__ = ["render_report", "render_html", "make_figures", "write_pdf"]
 

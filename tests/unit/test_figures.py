@@ -7,6 +7,8 @@ import report_fixtures as fx
 
 from flighttest.report import figures
 from flighttest.report.context import build_context
+from flighttest.report.figures_vmca import figure_vmca
+from flighttest.units import POUND
 
 
 @pytest.fixture(scope="module")
@@ -69,10 +71,11 @@ def test_time_history_panels_have_units_and_the_pilot_reaction(context):
     assert twin.get_ylabel() == "thrust [kN]" and len(twin.get_lines()) >= 4
 
 
-def test_vmca_figure_uses_the_sweep_columns(context):
-    fig = figures.figure_vmca(context["vmca"][0])
-    labels = [line.get_label() for line in fig.axes[0].get_lines()]
-    assert "V_MCA, rudder limited" in labels and "V_MCA, aileron limited" in labels
+def test_vmca_figure_uses_the_sweep_columns_and_the_stored_crossover(context):
+    fig = figure_vmca(context["vmca"][0])
+    lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
+    assert "V_MCA, rudder limited" in lines and "V_MCA, aileron limited" in lines
+    assert lines["branches meet"].get_xdata()[0] == pytest.approx(fx.crossover_mass_747() / POUND, rel=1e-12)
 
 
 def test_matrix_panels_one_per_factor(tmp_path):

@@ -1,6 +1,5 @@
 """Figure 2 of Cavanaugh 2004 (flighttest.report.figures_vmca)."""
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
@@ -8,18 +7,10 @@ import pytest
 
 from flighttest import AirConditions, load_aircraft
 from flighttest.air import crossover_mass, vmca_sweep
-from flighttest.air.vmca import POUND
+from flighttest.report.figures_vmca import plot_vmca_weight
+from flighttest.units import POUND
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _figures_module():
-    """The module by path: it does not depend on the report package's ``__init__``."""
-    path = ROOT / "flighttest" / "report" / "figures_vmca.py"
-    spec = importlib.util.spec_from_file_location("figures_vmca_under_test", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +22,7 @@ def case():
 
 def test_figure_renders_with_both_branches(case, tmp_path):
     sweep, m_x = case
-    ax = _figures_module().plot_vmca_weight(sweep, crossover_mass=m_x, title="Boeing 747-100")
+    ax = plot_vmca_weight(sweep, crossover_mass=m_x, title="Boeing 747-100")
     path = tmp_path / "vmca.png"
     ax.figure.savefig(path)
     assert path.stat().st_size > 10_000
@@ -51,9 +42,9 @@ def test_figure_on_given_axes_in_kg_skips_missing(case):
     partial = sweep.copy()
     partial.loc[:9, "status"] = "no_solution"
     ax = Figure().subplots()
-    out = _figures_module().plot_vmca_weight(partial, ax=ax, weight_unit="kg")
+    out = plot_vmca_weight(partial, ax=ax, weight_unit="kg")
     assert out is ax and ax.get_xlabel() == "Weight [kg]"
     rudder = ax.get_lines()[0]
     assert len(rudder.get_xdata()) == (sweep["branch"] == "rudder_limited").sum() - 10
     with pytest.raises(ValueError, match="weight_unit"):
-        _figures_module().plot_vmca_weight(sweep, weight_unit="t")
+        plot_vmca_weight(sweep, weight_unit="t")
