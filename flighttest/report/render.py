@@ -1,14 +1,17 @@
 """Render a run directory's report: context -> figures -> HTML (jinja2) -> PDF (WeasyPrint).
 
 The HTML is self-contained (CSS and SVG figures inline, nothing fetched) and the PDF is made from
-the same HTML. Templates ship inside the package (``flighttest/report/templates``) and are found
-through :class:`jinja2.PackageLoader`, from a checkout or an installed wheel alike; autoescaping
-is on, so text from input files (a campaign title, a point label) is shown, never run.
+the same HTML. The templates are ``templates/`` at the top of the source tree, shipped in the
+wheel as the package ``flighttest.templates`` and found through :class:`jinja2.PackageLoader`
+(an editable install maps the package to the same folder; a source checkout that is not
+installed reads the folder itself). Autoescaping is on, so text from input files (a campaign
+title, a point label) is shown, never run.
 """
 
 from __future__ import annotations
 
 import functools
+import importlib.util
 import math
 from pathlib import Path
 
@@ -20,7 +23,7 @@ from .context import build_context
 from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
 from .figures_vmca import figure_vmca
 
-__all__ = ["render_report", "render_html", "make_figures", "write_pdf"]
+__all__ = ["render_report", "render_html", "make_figures", "write_pdf", "shipped_templates", "TEMPLATES_PACKAGE"]
 
 
 def _num(value, digits: int = 1, sign: bool = False, general: bool = False) -> str:
@@ -34,10 +37,26 @@ def _num(value, digits: int = 1, sign: bool = False, general: bool = False) -> s
     return "0" if text in ("-0", "+0") and digits == 0 else text
 
 
+#: The package the templates ship as (pyproject.toml maps ``templates/`` to it).
+TEMPLATES_PACKAGE = "flighttest.templates"
+_CHECKOUT_TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+
+
+def shipped_templates() -> jinja2.BaseLoader:
+    """The loader of the templates that ship with flighttest.
+
+    From the package :data:`TEMPLATES_PACKAGE` when flighttest is installed (a wheel, or an
+    editable install), else from ``templates/`` of the source checkout flighttest is imported from.
+    """
+    if importlib.util.find_spec(TEMPLATES_PACKAGE) is not None:
+        return jinja2.PackageLoader(TEMPLATES_PACKAGE, ".")
+    return jinja2.FileSystemLoader(_CHECKOUT_TEMPLATES)
+
+
 @functools.cache
 def _environment() -> jinja2.Environment:
     env = jinja2.Environment(
-        loader=jinja2.PackageLoader("flighttest.report", "templates"),
+        loader=shipped_templates(),
         autoescape=True,
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,

@@ -1,8 +1,13 @@
-"""The report end to end: HTML and PDF from a run directory, and `flighttest report` through the CLI."""
+"""The report end to end: HTML and PDF from a run directory, `flighttest report` through the CLI,
+and the templates shipped in the wheel."""
 
+import os
 import re
+import shutil
 import subprocess
 import sys
+import zipfile
+from pathlib import Path
 
 import pytest
 
@@ -10,7 +15,10 @@ import report_fixtures as fx
 
 from flighttest.cli import main
 from flighttest.report import render_report
+from flighttest.report.render import TEMPLATES_PACKAGE
 from flighttest.units import POUND
+
+ROOT = Path(__file__).resolve().parents[2]
 
 HOSTILE = 'Campaign <script>alert("x")</script> & co'
 
@@ -100,3 +108,54 @@ def test_cli_bad_run_directory_exits_2(tmp_path, capsys, make):
     assert main(["report", str(target)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and str(target) in err and "Traceback" not in err
+
+
+def _files(folder: Path) -> set[str]:
+    return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+
+
+def _template_file(name: str, *, env: dict | None = None, code: str = "") -> Path:
+    """The file the shipped-templates loader reads for template ``name``, in a fresh interpreter
+    (``-P``: the working directory, a checkout, is not put on sys.path)."""
+    code += ("import jinja2, sys; from flighttest.report.render import shipped_templates; "
+             "print(shipped_templates().get_source(jinja2.Environment(), sys.argv[1])[1])")
+    done = subprocess.run([sys.executable, "-P", "-c", code, name], capture_output=True, text=True, check=True,
+                          env={**os.environ, **(env or {})})
+    return Path(done.stdout.strip())
+
+
+@pytest.mark.slow
+def test_the_wheel_ships_the_templates_where_the_loader_finds_them(tmp_path):
+    """What a plain `pip install .` installs: templates/ as the package flighttest.templates."""
+    src = tmp_path / "src"
+    for folder in ("flighttest", "templates"):
+        shutil.copytree(ROOT / folder, src / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, src / name)
+    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path / "dist"),
+                            str(src)], capture_output=True, text=True)
+    assert built.returncode == 0, built.stderr
+    (wheel,) = (tmp_path / "dist").glob("flighttest-*.whl")
+    with zipfile.ZipFile(wheel) as archive:
+        names = set(archive.namelist())
+        archive.extractall(tmp_path / "site")
+    shipped = TEMPLATES_PACKAGE.replace(".", "/") + "/"
+    assert {n[len(shipped):] for n in names if n.startswith(shipped)} == _files(ROOT / "templates")
+    assert {"report.css", "base.html.j2", "report.html.j2", "partials/cover.html.j2"} <= _files(ROOT / "templates")
+    # every module is in the wheel: a package missing from pyproject.toml's list would not be
+    modules = {f"flighttest/{p}" for p in _files(ROOT / "flighttest") if p.endswith(".py")}
+    assert modules <= names, f"add the package to [tool.setuptools] packages: {sorted(modules - names)}"
+    # installed from the wheel, flighttest renders with the templates inside it
+    site = (tmp_path / "site").resolve()
+    for name in ("report.html.j2", "report.css", "partials/cover.html.j2"):
+        assert _template_file(name, env={"PYTHONPATH": str(site)}) == site / shipped / name
+
+
+def test_a_checkout_and_an_editable_install_use_the_top_level_templates():
+    assert _template_file("partials/vmca.html.j2").read_bytes() == (ROOT / "templates/partials/vmca.html.j2").read_bytes()
+    # a source checkout that is not installed: no finder for flighttest.templates
+    not_installed = ("import importlib.util, sys; sys.meta_path[:] = [f for f in sys.meta_path "
+                     "if not f.__module__.startswith('__editable__')]; "
+                     f"assert importlib.util.find_spec({TEMPLATES_PACKAGE!r}) is None; ")
+    found = _template_file("report.css", env={"PYTHONPATH": str(ROOT)}, code=not_installed)
+    assert found == ROOT / "templates" / "report.css"

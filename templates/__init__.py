@@ -1,0 +1,8 @@
+"""The report templates (jinja2) and their stylesheet, shipped as the package ``flighttest.templates``.
+
+This folder is ``templates/`` at the top of the source tree; ``pyproject.toml`` maps it into the
+wheel as ``flighttest/templates/``, and :mod:`flighttest.report.render` loads the files with
+:class:`jinja2.PackageLoader` (from a source checkout that is not installed, from this folder).
+``report.html.j2`` extends ``base.html.j2``, which inlines ``report.css``, and includes one
+``partials/*.html.j2`` per chapter.
+"""
