@@ -4,15 +4,38 @@ Reads OUT/points/, OUT/histories/, OUT/manifest.json and the stored campaign and
 nothing is recomputed. Writes OUT/report.html (self-contained: open it offline or mail it as one
 file), OUT/report.pdf (A4) and the figures as SVG in OUT/figures/.
 
-Exit status: 0 the report was written, 2 OUT is missing or not a readable run directory.
+With ``--templates DIR`` the report is rendered with an organisation's own templates: each file in
+DIR replaces the shipped file of the same name (for example only ``partials/cover.html.j2`` or
+``report.css``), every other file is the shipped one. The shipped set is ``templates/`` in
+flighttest's source (``report.html.j2``, ``base.html.j2``, ``report.css``, ``partials/``), installed
+as ``flighttest/templates/``: copy the files to change from there.
+
+Exit status: 0 the report was written, 2 OUT is missing or not a readable run directory, or DIR
+is not a directory.
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
+
 from . import help_text
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "add_templates_option", "run"]
+
+
+def _templates_dir(text: str) -> Path:
+    if not Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"no such directory: {text!r}")
+    return Path(text)
+
+
+def add_templates_option(parser: argparse.ArgumentParser) -> None:
+    """Add ``--templates DIR`` (of ``flighttest report`` and ``flighttest run``) to ``parser``."""
+    parser.add_argument("--templates", metavar="DIR", type=_templates_dir, default=None,
+                        help="render the report with an organisation's templates: a file in DIR (e.g. "
+                        "partials/cover.html.j2 or report.css) replaces the shipped one of that name, the "
+                        "others are the shipped ones")
 
 
 def add_parser(subparsers) -> None:
@@ -20,13 +43,14 @@ def add_parser(subparsers) -> None:
                                    description=help_text(__doc__), formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("output", metavar="OUT", help="run directory written by `flighttest run`")
     parser.add_argument("--no-pdf", action="store_true", help="write report.html only")
+    add_templates_option(parser)
     parser.set_defaults(handler=run)
 
 
 def run(args) -> int:
     from ..report import render_report
 
-    paths = render_report(args.output, pdf=not args.no_pdf)
+    paths = render_report(args.output, pdf=not args.no_pdf, templates=args.templates)
     print(f"report: {paths['html']}")
     if paths["pdf"]:
         print(f"report: {paths['pdf']}")

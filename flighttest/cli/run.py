@@ -21,6 +21,7 @@ from ..campaign import load_campaign
 from ..report import render_report
 from ..runner import DaskExecutor, LocalExecutor, run_campaign
 from . import CommandError, help_text
+from .report import add_templates_option
 
 __all__ = ["add_parser", "run"]
 
@@ -54,6 +55,7 @@ def add_parser(subparsers) -> None:
                        help="continue a run in OUT: skip points already computed from the same inputs")
     group.add_argument("--force", action="store_true", help="replace an existing run directory OUT")
     parser.add_argument("--no-pdf", action="store_true", help="write the HTML report but not the PDF")
+    add_templates_option(parser)
     parser.add_argument("--no-rerun", action="store_true", help="do not write the Rerun log timehistories.rrd")
     parser.set_defaults(handler=run)
 
@@ -72,7 +74,7 @@ def run(args) -> int:
         raise CommandError(f"{type(exc).__name__}: {exc}") from None
 
     try:
-        render_report(outcome.run.path, pdf=not args.no_pdf)  # while the Rerun log merges
+        render_report(outcome.run.path, pdf=not args.no_pdf, templates=args.templates)  # while the Rerun log merges
     finally:
         rerun_log, rerun_error = None, None
         if outcome.rerun_merge is not None:

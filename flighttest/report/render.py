@@ -4,8 +4,9 @@ The HTML is self-contained (CSS and SVG figures inline, nothing fetched) and the
 the same HTML. The templates are ``templates/`` at the top of the source tree, shipped in the
 wheel as the package ``flighttest.templates`` and found through :class:`jinja2.PackageLoader`
 (an editable install maps the package to the same folder; a source checkout that is not
-installed reads the folder itself). Autoescaping is on, so text from input files (a campaign
-title, a point label) is shown, never run.
+installed reads the folder itself). An organisation's copy of some of them (``templates=DIR``)
+is searched first, file by file. Autoescaping is on, so text from input files (a campaign title,
+a point label) is shown, never run.
 """
 
 from __future__ import annotations
@@ -19,11 +20,13 @@ import jinja2
 import pandas as pd
 from markupsafe import Markup
 
+from ..errors import InputError
 from .context import build_context
 from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
 from .figures_vmca import figure_vmca
 
-__all__ = ["render_report", "render_html", "make_figures", "write_pdf", "shipped_templates", "TEMPLATES_PACKAGE"]
+__all__ = ["render_report", "render_html", "make_figures", "write_pdf", "template_loader", "shipped_templates",
+           "TEMPLATES_PACKAGE"]
 
 
 def _num(value, digits: int = 1, sign: bool = False, general: bool = False) -> str:
@@ -53,10 +56,39 @@ def shipped_templates() -> jinja2.BaseLoader:
     return jinja2.FileSystemLoader(_CHECKOUT_TEMPLATES)
 
 
+def template_loader(templates: str | Path | None = None) -> jinja2.BaseLoader:
+    """The loader of the report templates: the shipped ones, behind an organisation's copy.
+
+    Parameters
+    ----------
+    templates : str or Path, optional
+        A folder laid out as the shipped templates (``report.html.j2``, ``base.html.j2``,
+        ``report.css``, ``partials/*.html.j2``). Each file it holds replaces the shipped one of
+        the same name; every file it lacks comes from the shipped templates.
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        If ``templates`` is not a folder.
+    """
+    folder = _folder(templates)
+    if folder is None:
+        return shipped_templates()
+    return jinja2.ChoiceLoader([jinja2.FileSystemLoader(folder), shipped_templates()])
+
+
+def _folder(templates: str | Path | None) -> Path | None:
+    if templates is None:
+        return None
+    if not Path(templates).is_dir():
+        raise InputError.single(templates, "no such templates directory")
+    return Path(templates).resolve()
+
+
 @functools.cache
-def _environment() -> jinja2.Environment:
+def _environment(templates: Path | None) -> jinja2.Environment:
     env = jinja2.Environment(
-        loader=shipped_templates(),
+        loader=template_loader(templates),
         autoescape=True,
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -93,7 +125,7 @@ def make_figures(context: dict) -> dict:
     }
 
 
-def render_html(context: dict, figures: dict) -> str:
+def render_html(context: dict, figures: dict, templates: str | Path | None = None) -> str:
     """The report as one self-contained HTML document.
 
     Parameters
@@ -103,13 +135,15 @@ def render_html(context: dict, figures: dict) -> str:
     figures : dict
         From :func:`make_figures`; the SVG strings are inlined as they are (they come from
         matplotlib, which escapes the text it writes).
+    templates : str or Path, optional
+        An organisation's templates, in front of the shipped ones (:func:`template_loader`).
     """
     safe = {
         "details": {k: Markup(v) for k, v in figures["details"].items()},
         "matrix": Markup(figures["matrix"]) if figures["matrix"] else None,
         "vmca": [Markup(v) for v in figures["vmca"]],
     }
-    return _environment().get_template("report.html.j2").render(**context, figures=safe)
+    return _environment(_folder(templates)).get_template("report.html.j2").render(**context, figures=safe)
 
 
 def write_pdf(html: str, path: str | Path, base_dir: str | Path) -> Path:
@@ -135,7 +169,7 @@ def write_pdf(html: str, path: str | Path, base_dir: str | Path) -> Path:
     return Path(path)
 
 
-def render_report(out_dir: str | Path, pdf: bool = True) -> dict:
+def render_report(out_dir: str | Path, pdf: bool = True, templates: str | Path | None = None) -> dict:
     """Render ``report.html`` (and ``report.pdf``) of a run directory from its stored results.
 
     Nothing is recomputed: the report reads ``points/``, ``histories/``, ``manifest.json`` and the
@@ -147,6 +181,9 @@ def render_report(out_dir: str | Path, pdf: bool = True) -> dict:
         The run directory.
     pdf : bool
         Also write ``report.pdf``.
+    templates : str or Path, optional
+        A folder with an organisation's copy of some templates, used in place of the shipped
+        ones of the same name (:func:`template_loader`).
 
     Returns
     -------
@@ -156,9 +193,10 @@ def render_report(out_dir: str | Path, pdf: bool = True) -> dict:
     Raises
     ------
     flighttest.errors.InputError
-        If ``out_dir`` is not a readable run directory.
+        If ``out_dir`` is not a readable run directory, or ``templates`` not a folder.
     """
     out = Path(out_dir)
+    folder = _folder(templates)  # a missing folder fails before any work
     context = build_context(out)
     figures = make_figures(context)
     figure_dir = out / "figures"
@@ -172,7 +210,7 @@ def render_report(out_dir: str | Path, pdf: bool = True) -> dict:
         path = figure_dir / f"{name}.svg"
         path.write_text(svg, encoding="utf-8")
         written.append(path)
-    html = render_html(context, figures)
+    html = render_html(context, figures, folder)
     html_path = out / "report.html"
     tmp = html_path.with_suffix(".html.tmp")
     tmp.write_text(html, encoding="utf-8")

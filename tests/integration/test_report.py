@@ -14,6 +14,7 @@ import pytest
 import report_fixtures as fx
 
 from flighttest.cli import main
+from flighttest.errors import InputError
 from flighttest.report import render_report
 from flighttest.report.render import TEMPLATES_PACKAGE
 from flighttest.units import POUND
@@ -108,6 +109,40 @@ def test_cli_bad_run_directory_exits_2(tmp_path, capsys, make):
     assert main(["report", str(target)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and str(target) in err and "Traceback" not in err
+
+
+def test_organisation_templates_replace_their_files_and_the_rest_is_shipped(tmp_path):
+    out = fx.huang_table1_run(tmp_path / "run")
+    org = tmp_path / "org"
+    (org / "partials").mkdir(parents=True)
+    cover = (ROOT / "templates" / "partials" / "cover.html.j2").read_text(encoding="utf-8")
+    (org / "partials" / "cover.html.j2").write_text(cover.replace("compliance analysis report",
+                                                                  "ACME Flight Test compliance report"))
+    css = (ROOT / "templates" / "report.css").read_text(encoding="utf-8")
+    assert css.endswith("}\n")
+    (org / "report.css").write_text(css + ".acme { color: #004b87; }\n")
+    assert main(["report", str(out), "--no-pdf", "--templates", str(org)]) == 0
+    html = (out / "report.html").read_text(encoding="utf-8")
+    assert "ACME Flight Test compliance report" in html and ".acme { color: #004b87; }" in html
+    assert main(["report", str(out), "--no-pdf"]) == 0
+    shipped = (out / "report.html").read_text(encoding="utf-8")
+    assert "ACME" not in shipped
+    # apart from the two files, the document is the shipped one to the letter
+    undone = html.replace("ACME Flight Test compliance report", "compliance analysis report")
+    assert undone.replace("}\n.acme { color: #004b87; }", "}") == shipped
+
+
+@pytest.mark.parametrize("command", ["report", "run"])
+def test_a_missing_templates_directory_is_a_usage_error(tmp_path, capsys, command):
+    out = tmp_path / "out"
+    args = ["report", str(fx.huang_table1_run(out))] if command == "report" else [
+        "run", str(ROOT / "campaigns" / "huang2011-table1.yaml"), "-o", str(out)]
+    assert main([*args, "--templates", str(tmp_path / "no-such-folder")]) == 2
+    err = capsys.readouterr().err
+    assert "--templates" in err and "no such directory" in err and "Traceback" not in err
+    assert command == "report" or not out.exists()  # checked before any point is run
+    with pytest.raises(InputError, match="no such templates directory"):
+        render_report(fx.huang_table1_run(tmp_path / "api"), templates=tmp_path / "no-such-folder")
 
 
 def _files(folder: Path) -> set[str]:

@@ -1,5 +1,6 @@
-"""The main job end to end on the paper's Table 1: `flighttest run` with the report (HTML and PDF)
-and the Rerun log, then what a user reads from each output (HUANG 2011, Table 1)."""
+"""The main job end to end on the paper's Table 1: `flighttest run` with the report (HTML and PDF,
+with an organisation's own cover page) and the Rerun log, then what a user reads from each output
+(HUANG 2011, Table 1)."""
 
 import re
 from pathlib import Path
@@ -11,14 +12,22 @@ from rerun.chunk import RrdReader
 
 from flighttest.cli import main
 
-CAMPAIGN = Path(__file__).resolve().parents[2] / "campaigns" / "huang2011-table1.yaml"
+ROOT = Path(__file__).resolve().parents[2]
+CAMPAIGN = ROOT / "campaigns" / "huang2011-table1.yaml"
 PAPER = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1}  # Table 1, dynamic V_MCG [m/s]
+ORG_LINE = "Test plan TP-0420, ACME Flight Test"
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("e2e") / "table1"
-    assert main(["run", str(CAMPAIGN), "-o", str(out), "--jobs", "2"]) == 0
+    base = tmp_path_factory.mktemp("e2e")
+    (base / "org" / "partials").mkdir(parents=True)  # an organisation's cover; every other template shipped
+    cover = (ROOT / "templates" / "partials" / "cover.html.j2").read_text(encoding="utf-8")
+    assert '<p class="notice">' in cover
+    (base / "org" / "partials" / "cover.html.j2").write_text(
+        cover.replace('<p class="notice">', f'<p class="org">{ORG_LINE}</p>\n  <p class="notice">'), encoding="utf-8")
+    out = base / "table1"
+    assert main(["run", str(CAMPAIGN), "-o", str(out), "--jobs", "2", "--templates", str(base / "org")]) == 0
     return out
 
 
@@ -37,14 +46,14 @@ def test_pdf_report_carries_the_comparison(run):
     text = "\n".join(page.extract_text() for page in reader.pages)
     assert len(reader.pages) >= 5
     for value in ("34.0", "39.9", "50.1", "42.2", "4.3", "not demonstrable", "25.149", "Against the published values", "section 7",
-                  "HUANG 2011,"):
+                  "HUANG 2011,", ORG_LINE):
         assert value in text, value
     assert re.search(r"page 1 of \d+", text)
 
 
 def test_html_report_is_one_self_contained_file(run):
     html = (run / "report.html").read_text(encoding="utf-8")
-    assert "HUANG 2011 Table 1" in html
+    assert "HUANG 2011 Table 1" in html and f'<p class="org">{ORG_LINE}</p>' in html
     assert html.count("<svg") >= 4  # a search curve and a Fig. 6 set per point
     assert not re.search(r'(src|href)\s*=\s*"(https?:)?//', html)
 
