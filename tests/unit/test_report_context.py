@@ -8,10 +8,12 @@ import pytest
 import report_fixtures as fx
 
 from flighttest.errors import InputError
-from flighttest.report.context import DETAIL_MAX, build_context, governing_points
+from flighttest.columns import COLUMNS
+from flighttest.report.conditions import condition_columns
+from flighttest.report.context import build_context
+from flighttest.report.vmcg import DETAIL_MAX, governing_points
 from flighttest.store import read_run
-
-KT = 1852.0 / 3600.0
+from flighttest.units import FOOT, KNOT, POUND
 
 
 @pytest.fixture(scope="module")
@@ -33,14 +35,14 @@ def test_table1_rows_follow_t_pd_with_dynamic_balance_and_difference(context):
             assert row["status"] == "ok"
             assert row["diff_mps"] == pytest.approx(v - fx.BALANCE_VMCG)
             # knots are exact conversions of the CAS in m/s (1 kt = 1852/3600 m/s)
-            assert row["dynamic_kt"] == pytest.approx(v / KT, rel=1e-12)
-            assert row["diff_kt"] == pytest.approx((v - fx.BALANCE_VMCG) / KT, rel=1e-9)
+            assert row["dynamic_kt"] == pytest.approx(v / KNOT, rel=1e-12)
+            assert row["diff_kt"] == pytest.approx((v - fx.BALANCE_VMCG) / KNOT, rel=1e-9)
 
 
 def test_criteria_give_limits_and_the_governing_vef(context):
     c = context["criteria"]
     assert c["deviation_limits_m"] == [9.0]
-    assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / 0.3048)
+    assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / FOOT)
     assert c["pedal_force_N"] == 667.0 and c["pedal_force_lbf"] == pytest.approx(149.95, abs=0.01)
     assert c["banks_deg"] == [5.0] and c["vsr_factor"] == 1.13
     assert c["vef_min_mps"] == 50.1  # 25.107(e): V_EF >= the highest V_MCG
@@ -70,7 +72,9 @@ def test_vmca_branches_crossover_and_stall_check(context):
     (group,) = context["vmca"]
     assert [b["branch"] for b in group["branches"]] == ["rudder_limited", "aileron_limited"]
     x = group["crossover"]
-    assert x["below_lb"] == pytest.approx(600e3) and x["above_lb"] == pytest.approx(620e3)
+    assert x["below_lb"] == pytest.approx(560e3) and x["above_lb"] == pytest.approx(600e3)
+    # exactly the number stored in the records (flighttest.air.crossover_mass, computed by the runner)
+    assert x["exact_kg"] == fx.crossover_mass_747() and x["exact_lb"] == fx.crossover_mass_747() / POUND
     rows = group["rows"]
     assert rows[0]["weight_lb"] == pytest.approx(440e3)
     assert rows[0]["vmca_ktas"] == pytest.approx(163.0)
@@ -78,6 +82,25 @@ def test_vmca_branches_crossover_and_stall_check(context):
     assert rows[0]["meets_113_vsr"] is False and rows[-1]["meets_113_vsr"] is True
     assert group["n_fail_113"] == sum(r["meets_113_vsr"] is False for r in rows)
     assert set(group["sweep"][0]) >= {"weight_kg", "weight_lb", "branch", "vmca_kt", "vstall_kt", "status"}
+
+
+@pytest.mark.parametrize("stored", [266_000.0, None, "absent"])
+def test_vmca_crossover_mass_is_read_from_the_records(tmp_path, stored):
+    out = fx.huang_table1_run(tmp_path / "run")
+    for path in (out / "points").glob("*.json"):
+        record = json.loads(path.read_text())
+        if record["kind"] == "vmca":
+            if stored == "absent":
+                del record["crossover_mass"]  # a run stored before the runner wrote the key
+            else:
+                record["crossover_mass"] = stored  # None: the branches do not cross
+            path.write_text(json.dumps(record))
+    (group,) = build_context(out)["vmca"]
+    x = group["crossover"]
+    assert x["below_lb"] == pytest.approx(560e3) and x["above_lb"] == pytest.approx(600e3)  # always shown
+    expected = stored if isinstance(stored, float) else None  # what is stored, not a recomputation
+    assert x["exact_kg"] == expected
+    assert x["exact_lb"] == (None if expected is None else expected / POUND)
 
 
 def test_aircraft_data_as_given_and_in_si(context):
@@ -102,6 +125,24 @@ def test_matrix_summaries_and_governing_points(tmp_path):
     assert g["status"] == "ok" and g["n_points"] == 6
     assert g["vmcg_mps"] == pytest.approx(round(30.0 + 0.1 * (20.0 - 25.0) - 2e-4 * (45e3 - 54e3), 1))  # lightest, aftmost CG
     assert len(ctx["details"]) <= DETAIL_MAX
+
+
+def test_conditions_take_label_unit_digits_and_order_from_the_registry():
+    def rec(t_pd):
+        # in no registry order, with a key the registry does not know
+        return {"conditions": {"my_factor": 1.25, "t_pd_s": t_pd, "altitude_m": 3048.0, "temperature_K": 268.338,
+                               "weight_kg": 5e4}}
+
+    varying, constant = condition_columns([rec(1.0), rec(2.0)])
+    assert varying == [{"key": "t_pd_s", "label": "t_pd", "unit": "s", "digits": 2}]
+    assert [c["key"] for c in constant] == ["weight_kg", "altitude_m", "temperature_K", "my_factor"]
+    registry = {c.name: c for c in COLUMNS}
+    for c in constant[:3]:
+        col = registry[c["key"]]
+        assert (c["label"], c["unit"], c["digits"]) == (col.label, col.display_unit, col.digits)
+    assert constant[1]["value"] == pytest.approx(10_000.0) and constant[2]["value"] == pytest.approx(-4.812)
+    # an unknown key: its own name, unconverted
+    assert constant[3] == {"key": "my_factor", "label": "my_factor", "unit": "", "digits": 3, "value": 1.25}
 
 
 def test_governing_point_is_highest_vmcg_per_configuration():
