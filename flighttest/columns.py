@@ -118,7 +118,7 @@ COLUMNS: tuple[Column, ...] = (
     Column("rolling_friction", "Rolling friction", "", "", 3, kinds=("vmcg",),
            of_conditions=lambda c: c.rolling_friction),
     Column("nose_wheel", "Nose wheel", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.nose_wheel),
-    Column("rotation_speed_mps", "V_R", "m/s", "kt", 1, to_display=_scale(KNOT), kinds=("vmcg",),
+    Column("rotation_speed_mps", "V_R", "m/s", "KCAS", 1, to_display=_scale(KNOT), kinds=("vmcg",),
            of_conditions=lambda c: c.rotation_speed),
     Column("deviation_limit_m", "Deviation limit", "m", "m", 2, kinds=("vmcg",),
            of_conditions=lambda c: c.deviation_limit),

@@ -74,7 +74,7 @@ def test_check_lists_the_points_in_campaign_order_in_the_registry_units():
     assert [row[1] for row in rows] == [p.point_id for p in campaign.points]
     assert [row[header.index("t_pd")] for row in rows] == ["1.00 s", "1.50 s", "2.00 s", "2.50 s"]  # Table 1's rows
     assert rows[0][header.index("V_R")] == format_value("rotation_speed_mps", campaign.aircraft.takeoff.rotation_speed)
-    assert rows[0][header.index("V_R")].endswith(" kt")
+    assert rows[0][header.index("V_R")].endswith(" KCAS")
 
 
 def test_bad_corpus_is_large_enough():
