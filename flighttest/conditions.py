@@ -6,6 +6,7 @@ plain frozen dataclasses so that ``ground/`` and ``air/`` need no file or unit m
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -36,6 +37,11 @@ class GroundConditions:
     deviation_limit: float = DEVIATION_LIMIT  #: largest allowed lateral deviation [m]
     #: where the deviation is measured: ``cg`` or ``main_gear`` (the outermost main-gear track)
     deviation_at: Literal["cg", "main_gear"] = "cg"
+
+    @property
+    def crosswind(self) -> float:
+        """Crosswind component, wind from the right of the runway positive [m/s]."""
+        return self.wind_speed * math.sin(self.wind_from)
 
 
 @dataclass(frozen=True)

@@ -38,15 +38,18 @@ which is why this module differs from it by about 0.07 % (see the validation tes
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from ..aircraft import Aircraft
 from ..atmosphere import Atmosphere, isa, tas_to_cas, tas_to_eas
 from ..conditions import AirConditions
 from ..constants import G0, RHO0_ISA
+from ..critical_engine import engine_for_single_case
 from ..results import VmcaResult
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
 
 __all__ = ["vmca", "vmca_sweep", "crossover_mass", "KNOT", "POUND"]
 
@@ -88,22 +91,6 @@ class _Balance:
     speed_dependent: bool  #: thrust or rudder limit change with speed (iterate)
 
 
-def _failed_engine_index(aircraft: Aircraft, name: str) -> int:
-    """Index of the failed engine; ``critical`` is the right outboard engine.
-
-    Both outboard engines give the same speed on a symmetric airplane; the right one is taken by
-    convention, as in Cavanaugh 2004 (right engine failure).
-    """
-    if name != "critical":
-        try:
-            return aircraft.engine(name)
-        except KeyError as exc:
-            raise ValueError(str(exc).strip("'\"")) from None
-    outboard = aircraft.outboard_engines()
-    right = [i for i in outboard if aircraft.engines[i].lateral > 0]
-    return right[0] if right else outboard[0]
-
-
 def _balance(aircraft: Aircraft, conditions: AirConditions) -> _Balance:
     missing = aircraft.missing_for("vmca")
     if missing:
@@ -112,7 +99,10 @@ def _balance(aircraft: Aircraft, conditions: AirConditions) -> _Balance:
         raise ValueError(f"bank must be a magnitude in [0, 90) deg toward the live engine, found {conditions.bank} rad")
     if conditions.thrust is not None and not conditions.thrust >= 0.0:
         raise ValueError(f"asymmetric thrust must be >= 0 N, found {conditions.thrust}")
-    index = _failed_engine_index(aircraft, conditions.failed_engine)
+    try:
+        index = engine_for_single_case(aircraft.engines, conditions.failed_engine)
+    except KeyError as exc:
+        raise ValueError(str(exc).strip("'\"")) from None
     arm = aircraft.engines[index].lateral
     if arm == 0.0:
         raise ValueError(f"engine {aircraft.engines[index].name!r} is on the plane of symmetry: no asymmetric thrust")

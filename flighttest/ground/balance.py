@@ -17,18 +17,21 @@ carry much of the side force, so beta_k is far smaller than in ``aero_thrust``.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import brentq
 
-from ..aircraft import Aircraft
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
+from ..critical_engine import engines_to_evaluate
 from ..results import BalanceResult
 from .forces import engine_thrust, gear_loads
 from .parameters import GroundModel, P, build_model
 from .pilot import elevator_command, full_rudder
-from .search import resolve_failed_engines
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
 
 __all__ = ["balance_vmcg", "balance_residual"]
 
@@ -112,7 +115,8 @@ def balance_vmcg(
         Aircraft with ground-run data.
     conditions : GroundConditions
         Weight, CG and atmosphere (wind is not part of this static method); ``failed_engine`` as
-        in :func:`flighttest.ground.find_vmcg` (``critical``: the higher of the outboard engines).
+        in :func:`flighttest.ground.find_vmcg` (``critical``: the higher V_MCG of the engines of
+        :func:`flighttest.critical_engine.engines_to_evaluate`).
     method : {"aero_thrust", "with_tires"}
         Forces in the balance (see the module docstring).
     V_max : float
@@ -125,10 +129,8 @@ def balance_vmcg(
     """
     if method not in _METHODS:
         raise ValueError(f"unknown balance method {method!r}; use one of {_METHODS}")
-    results = []
-    for name, index in resolve_failed_engines(aircraft, conditions):
-        model = build_model(aircraft, conditions, name)
-        results.append(_balance_one(model, method, V_max))
+    results = [_balance_one(build_model(aircraft, conditions, aircraft.engines[i].name), method, V_max)
+               for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)]
     ok = [r for r in results if r.status == "ok"]
     if len(ok) < len(results):
         return next(r for r in results if r.status != "ok")

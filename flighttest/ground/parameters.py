@@ -11,13 +11,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import IntEnum
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..aircraft import Aircraft
 from ..atmosphere import Atmosphere, cas_to_tas, isa
 from ..conditions import GroundConditions
 from ..constants import G0
+from ..critical_engine import engine_index
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
 
 __all__ = ["GroundModel", "build_model", "P"]
 
@@ -177,5 +181,5 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         atmosphere=atm,
         t_pd=conditions.t_pd,
     )
-    index = None if failed_engine is None else aircraft.engine(failed_engine)
+    index = None if failed_engine is None else engine_index(aircraft.engines, failed_engine)
     return model.with_failed(failed_engine, index)

@@ -20,32 +20,19 @@ come back parallel.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-from ..aircraft import Aircraft
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
+from ..critical_engine import engines_to_evaluate
 from ..results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, P, build_model
 from .simulate import DT, run_model
 
-__all__ = ["find_vmcg", "search_model", "resolve_failed_engines"]
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
 
-
-def resolve_failed_engines(aircraft: Aircraft, conditions: GroundConditions) -> list[tuple[str, int]]:
-    """Engines to try: the named one, or for ``critical`` the outermost engine on each side.
-
-    With identical engines the outermost engine of a side gives the largest thrust moment, so the
-    critical engine is one of the two (crosswind or asymmetry decides which). With mirror-symmetric
-    engines and no crosswind component the two failures are mirror images with the same V_MCG
-    (tests/unit/test_ground_invariants.py), so only the right one is searched, as in HUANG 2011.
-    """
-    if conditions.failed_engine != "critical":
-        return [(conditions.failed_engine, aircraft.engine(conditions.failed_engine))]
-    outboard = [(aircraft.engines[i].name, i) for i in aircraft.outboard_engines()]
-    crosswind = conditions.wind_speed * math.sin(conditions.wind_from)
-    if len(outboard) == 2 and abs(crosswind) < 1e-9 and aircraft.engines_mirror_symmetric():
-        return outboard[1:]
-    return outboard
+__all__ = ["find_vmcg", "search_model"]
 
 
 def find_vmcg(
@@ -65,8 +52,8 @@ def find_vmcg(
         Aircraft with ground-run data.
     conditions : GroundConditions
         The test point; ``deviation_limit`` [m] and ``deviation_at`` set the criterion;
-        ``failed_engine="critical"`` searches both outboard engines and returns the higher V_MCG
-        (a side that cannot demonstrate control at all wins).
+        ``failed_engine="critical"`` searches the engines of :func:`flighttest.critical_engine.engines_to_evaluate`
+        and returns the higher V_MCG (a side that cannot demonstrate control at all wins).
     tolerance : float
         Width of the final bracket on V_MCG [m/s] (HUANG 2011: delta_VMCG = 0.1 m/s).
     scan_step : float
@@ -82,9 +69,9 @@ def find_vmcg(
         V_mcg (CAS [m/s]) or ``not_demonstrable``, the search log and the governing run.
     """
     results = [
-        search_model(build_model(aircraft, conditions, name), conditions, tolerance=tolerance, scan_step=scan_step,
-                     keep_histories=keep_histories, dt=dt)
-        for name, _ in resolve_failed_engines(aircraft, conditions)
+        search_model(build_model(aircraft, conditions, aircraft.engines[i].name), conditions, tolerance=tolerance,
+                     scan_step=scan_step, keep_histories=keep_histories, dt=dt)
+        for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)
     ]
     failing = [r for r in results if r.status == "not_demonstrable"]
     if failing:

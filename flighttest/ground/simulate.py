@@ -11,17 +11,21 @@ last step by interpolation.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numba import njit
 
-from ..aircraft import Aircraft
 from ..atmosphere import cas_to_tas, tas_to_cas
 from ..conditions import GroundConditions
+from ..critical_engine import engine_for_single_case
 from ..results import EngineFailureRun, RunSummary, TimeHistory
 from .forces import airflow
 from .model import A, N_STATE, S, derivatives
 from .parameters import GroundModel, P, build_model
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
 
 __all__ = ["simulate_engine_failure", "run_model", "DT", "T_MAX"]
 
@@ -319,7 +323,8 @@ def simulate_engine_failure(
         Engine-failure speed, calibrated airspeed [m/s].
     failed_engine : str or None
         Engine that fails; ``"default"`` takes ``conditions.failed_engine`` (``critical`` there
-        means the right outboard engine for a single run); ``None`` keeps all engines running.
+        is :func:`flighttest.critical_engine.engine_for_single_case`, the right outboard engine);
+        ``None`` keeps all engines running.
     keep_history : bool
         Return the time history with the summary.
     dt : float
@@ -331,9 +336,7 @@ def simulate_engine_failure(
         Summary (d_max [m], when and where, outcome) and the time history.
     """
     if failed_engine == "default":
-        failed_engine = conditions.failed_engine
-        if failed_engine == "critical":
-            failed_engine = aircraft.engines[aircraft.outboard_engines()[-1]].name
+        failed_engine = aircraft.engines[engine_for_single_case(aircraft.engines, conditions.failed_engine)].name
     model = build_model(aircraft, conditions, failed_engine)
     return run_model(model, V_ef, dt=dt, deviation_limit=conditions.deviation_limit,
                      deviation_at=conditions.deviation_at, keep_history=keep_history)
