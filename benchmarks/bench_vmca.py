@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 from flighttest import AirConditions, load_aircraft
 from flighttest.air import vmca_sweep
-from flighttest.air.vmca import POUND
+from flighttest.units import POUND
 from flighttest.atmosphere import isa
 from flighttest.constants import G0
 

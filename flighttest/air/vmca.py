@@ -47,16 +47,12 @@ from ..conditions import AirConditions
 from ..constants import G0, RHO0_ISA
 from ..critical_engine import engine_for_single_case
 from ..results import VmcaResult
+from ..units import KNOT, POUND
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
-__all__ = ["vmca", "vmca_sweep", "crossover_mass", "KNOT", "POUND"]
-
-#: One knot [m/s] (exact: 1852 m per hour).
-KNOT = 1852.0 / 3600.0
-#: One pound (avoirdupois) [kg] (exact, international yard and pound agreement 1959).
-POUND = 0.45359237
+__all__ = ["vmca", "vmca_sweep", "crossover_mass"]
 
 RUDDER_LIMITED = "rudder_limited"
 AILERON_LIMITED = "aileron_limited"

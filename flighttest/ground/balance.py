@@ -20,7 +20,6 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
@@ -93,6 +92,8 @@ def balance_residual(model: GroundModel, Va: float, method: str = "aero_thrust")
              - p[P.XM] * (F_L + F_R) + p[P.XN] * F_n + p[P.YM] * p[P.MU] * (N_R - N_L))
         return Y, N
 
+    from scipy.optimize import brentq  # on first use: scipy.optimize is a third of the import time
+
     bound = math.radians(30.0)
     if forces(-bound)[0] * forces(bound)[0] > 0:
         return math.inf, math.nan, delta_r
@@ -138,6 +139,8 @@ def balance_vmcg(
 
 
 def _balance_one(model: GroundModel, method: str, V_max: float) -> BalanceResult:
+    from scipy.optimize import brentq
+
     f = lambda V: balance_residual(model, V, method)[0]  # noqa: E731
     speeds = np.arange(2.0, V_max + 1e-9, 4.0)  # the residual is smooth: bracket coarsely, then brentq
     values = np.array([f(V) for V in speeds])

@@ -8,7 +8,7 @@ import pytest
 
 from flighttest import AirConditions, InputError, load_aircraft
 from flighttest.air import crossover_mass, vmca, vmca_sweep
-from flighttest.air.vmca import KNOT, POUND
+from flighttest.units import KNOT, POUND
 from flighttest.atmosphere import isa, tas_to_cas, tas_to_eas
 from flighttest.constants import G0
 

@@ -25,7 +25,7 @@ import pytest
 
 from flighttest import AirConditions, load_aircraft
 from flighttest.air import crossover_mass, vmca, vmca_sweep
-from flighttest.air.vmca import POUND
+from flighttest.units import POUND
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "b747-100.yaml"
 WEIGHTS_LB = np.arange(440_000, 640_001, 2_000)  # Cavanaugh 2004, Table 1: wmin, wmax, dw
