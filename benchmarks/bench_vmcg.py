@@ -24,8 +24,8 @@ from scipy.integrate import solve_ivp
 
 from flighttest import GroundConditions, load_aircraft
 from flighttest.atmosphere import cas_to_tas
-from flighttest.ground.model import A, N_STATE, S, derivatives
-from flighttest.ground.parameters import P, build_model
+from flighttest.ground.model import N_STATE, State, derivatives, n_outputs
+from flighttest.ground.parameters import build_model
 from flighttest.ground.search import search_model
 
 AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
@@ -33,31 +33,30 @@ AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "hua
 
 def baseline_run(model, V_ef: float) -> float:
     """d_max [m] of one run by solve_ivp on the plain right-hand side."""
-    p = model.p
+    params = model.params
     rhs_py = derivatives.py_func
-    args = (model.engine_y, model.engine_lt, model.tire_slip, model.tire_K, model.rudder_q, model.rudder_limit)
-    aux = np.zeros(A.THRUST + len(model.engine_y))
+    outputs = np.zeros(n_outputs(len(model.engine_names)))
 
     def rhs(t, s, reacted):
         ds = np.zeros(N_STATE)
-        rhs_py(t, s, reacted, p, *args, ds, aux)
+        rhs_py(t, s, reacted, params, model.tables, ds, outputs)
         return ds
 
     def parallel(t, s, reacted):
-        return s[S.CHI] if t > 0.05 else 1.0
+        return s[State.CHI] if t > 0.05 else 1.0
 
     parallel.terminal, parallel.direction = True, -1.0
 
     def liftoff(t, s, reacted):
-        return s[S.V] - p[P.VR]
+        return s[State.V_K] - params.rotation_speed_tas
 
     liftoff.terminal, liftoff.direction = True, 1.0
     s0 = np.zeros(N_STATE)
-    s0[S.V] = float(cas_to_tas(V_ef, model.atmosphere))
+    s0[State.V_K] = float(cas_to_tas(V_ef, model.atmosphere))
     first = solve_ivp(rhs, (0.0, model.t_pd), s0, args=(False,), rtol=1e-6, atol=1e-8)
     second = solve_ivp(rhs, (model.t_pd, 60.0), first.y[:, -1], args=(True,), rtol=1e-6, atol=1e-8,
                        events=(parallel, liftoff))
-    return float(max(np.max(np.abs(first.y[S.Y])), np.max(np.abs(second.y[S.Y]))))
+    return float(max(np.max(np.abs(first.y[State.Y_E])), np.max(np.abs(second.y[State.Y_E]))))
 
 
 def main(argv=None) -> None:

@@ -31,7 +31,7 @@ from scipy.optimize import least_squares
 
 from flighttest import GroundConditions, load_aircraft
 from flighttest.ground.balance import balance_residual
-from flighttest.ground.parameters import P, build_model
+from flighttest.ground.parameters import build_model
 from flighttest.ground.search import search_model
 
 AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
@@ -39,13 +39,14 @@ TARGETS = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1}  # HUANG 2011 Table 1, dynamic metho
 NOT_DEMONSTRABLE = 2.5  # [s], HUANG 2011 section 7
 V_BALANCE = 42.2  # [m/s], Table 1
 
-# name: (parameter index, YAML key, unit for the file, lower, upper bound)
+# YAML key: (field of GroundParameters, unit for the file, lower, upper bound); sea level ISA, so
+# the rotation speed's TAS is its CAS
 FREE = {
-    "spool_down_time_constant": (P.TP, "spool_down_time_constant", "s", 0.5, 3.0),
-    "rudder_time_constant": (P.TR, "rudder_time_constant", "s", 0.05, 1.0),
-    "C_n_beta": (P.CNB, "C_n_beta", "1/rad", 0.03, 0.25),
-    "speed_lapse": (P.K1, "speed_lapse", "s/m", -0.008, 0.0),
-    "rotation_speed": (P.VR, "rotation_speed", "m/s", 52.0, 66.0),
+    "spool_down_time_constant": ("spool_down_time_constant", "s", 0.5, 3.0),
+    "rudder_time_constant": ("rudder_time_constant", "s", 0.05, 1.0),
+    "C_n_beta": ("C_n_beta", "1/rad", 0.03, 0.25),
+    "speed_lapse": ("speed_lapse", "s/m", -0.008, 0.0),
+    "rotation_speed": ("rotation_speed_tas", "m/s", 52.0, 66.0),
 }
 
 
@@ -54,16 +55,12 @@ def conditions(t_pd: float) -> GroundConditions:
 
 
 def with_values(model, values: dict[str, float]):
-    p = model.p.copy()
-    for name, value in values.items():
-        p[FREE[name][0]] = value
-    model = replace(model, p=p)
+    params = model.params._replace(**{FREE[name][0]: float(value) for name, value in values.items()}, C_n_dr=0.0)
     # C_n_dr from the balance at V_BALANCE: the residual is linear in C_n_dr.
-    p[P.CNDR] = 0.0
-    r0, _, delta_r = balance_residual(model, V_BALANCE)
-    q = 0.5 * p[P.RHO] * V_BALANCE**2
-    p[P.CNDR] = -r0 * p[P.RSIGN] / (q * p[P.S] * p[P.B] * delta_r)
-    return replace(model, p=p)
+    r0, _, delta_r = balance_residual(replace(model, params=params), V_BALANCE)
+    q = 0.5 * params.air_density * V_BALANCE**2
+    C_n_dr = -r0 * params.rudder_sign / (q * params.wing_area * params.span * delta_r)
+    return replace(model, params=params._replace(C_n_dr=C_n_dr))
 
 
 def evaluate(aircraft, values: dict[str, float], tolerance: float = 0.1):
@@ -73,7 +70,7 @@ def evaluate(aircraft, values: dict[str, float], tolerance: float = 0.1):
         cond = conditions(t_pd)
         model = with_values(build_model(aircraft, cond, "right_outboard"), values)
         result = search_model(model, cond, tolerance=tolerance)
-        out[t_pd] = (result.V_mcg, result.best_d_max, model.p[P.CNDR])
+        out[t_pd] = (result.V_mcg, result.best_d_max, model.params.C_n_dr)
     return out
 
 
@@ -99,9 +96,9 @@ def main(argv=None) -> int:
     aircraft = load_aircraft(AIRCRAFT)
     base = build_model(aircraft, conditions(1.5), "right_outboard")
     names = list(FREE)
-    x0 = np.array([base.p[FREE[n][0]] for n in names])
-    lower = np.array([FREE[n][3] for n in names])
-    upper = np.array([FREE[n][4] for n in names])
+    x0 = np.array([getattr(base.params, FREE[n][0]) for n in names])
+    lower = np.array([FREE[n][2] for n in names])
+    upper = np.array([FREE[n][3] for n in names])
     fit = least_squares(residuals, np.clip(x0, lower, upper), bounds=(lower, upper), args=(aircraft, names),
                         x_scale=upper - lower, diff_step=2e-3, max_nfev=200)
     values = dict(zip(names, fit.x))
@@ -121,7 +118,7 @@ def main(argv=None) -> int:
 
 def write(values: dict[str, float]) -> None:
     text = AIRCRAFT.read_text()
-    units = {name: spec[2] for name, spec in FREE.items()} | {"C_n_dr": "1/rad"}
+    units = {name: spec[1] for name, spec in FREE.items()} | {"C_n_dr": "1/rad"}
     for name, value in values.items():
         unit = units[name]
         shown = f"{value:.4g} {unit}" if unit not in ("N", "m/s") else (f"{value / 1e3:.4g} kN" if unit == "N" else f"{value:.4g} m/s")

@@ -3,7 +3,9 @@
 With the critical engine failed (windmilling), the others at maximum takeoff thrust and full
 rudder away from the failed engine, the airplane runs straight (r = 0, no turn) when the side
 force and the yawing moment balance; the aileron keeps the wings level (rolling moment zero).
-V_MCG(balance) is the lowest airspeed at which a sideslip balances both.
+V_MCG(balance) is the lowest airspeed at which a sideslip balances both. The forces and moments
+are those of the simulation (:func:`flighttest.ground.forces.forces_and_moments`), taken in a
+straight run without wind (r = 0, path along the airflow) with the failed engine spooled down.
 
 ``aero_thrust`` (the default, as ref. [4], an in-air method): aerodynamic and thrust forces only.
 The side-force balance is taken in body axes, where the thrust has no component, as in straight
@@ -25,9 +27,9 @@ from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
 from ..critical_engine import engines_to_evaluate
 from ..results import BalanceResult
-from .forces import engine_thrust, gear_loads
-from .parameters import GroundModel, P, build_model
-from .pilot import elevator_command, full_rudder
+from .forces import forces_and_moments, thrust_loads
+from .parameters import GroundModel, GroundParameters, build_model
+from .pilot import aileron_command, elevator_command, full_rudder
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -37,23 +39,20 @@ __all__ = ["balance_vmcg", "balance_residual"]
 _METHODS = ("aero_thrust", "with_tires")
 
 
-def _thrust_moments(model: GroundModel, Va: float, q: float):
-    """Sum of thrust [N] and its rolling, pitching and yawing moments [N m] (eq. 9), failed engine spooled down."""
-    p = model.p
-    T = np.array([engine_thrust(i, 1e9, Va, q, p) for i in range(model.engine_y.shape[0])])
-    c, s = math.cos(p[P.PHIT]), math.sin(p[P.PHIT])
-    return T.sum(), -np.sum(T * model.engine_y) * s, -np.sum(T * model.engine_lt) * c, -np.sum(T * model.engine_y) * c
+#: Time since the cut at which the balance takes the thrust [s]: the failed engine has spooled
+#: down to its windmilling drag (eq. 25 as t -> infinity).
+_SPOOLED_DOWN = math.inf
 
 
-def _solve_beta_aileron(p, delta_r, L_T, qSb):
+def _solve_beta_aileron(params: GroundParameters, delta_r: float, L_T: float, qSb: float):
     """beta, aileron [rad] from the body-axis side force and the rolling moment (linear 2x2)."""
-    a = np.array([[p[P.CYB], p[P.CYDA]], [p[P.CLB], p[P.CLDA]]])
-    rhs = np.array([-p[P.CYDR] * delta_r, -p[P.CLDR] * delta_r - L_T / qSb])
+    a = np.array([[params.C_Y_beta, params.C_Y_da], [params.C_l_beta, params.C_l_da]])
+    rhs = np.array([-params.C_Y_dr * delta_r, -params.C_l_dr * delta_r - L_T / qSb])
     return np.linalg.solve(a, rhs)
 
 
-def balance_residual(model: GroundModel, Va: float, method: str = "aero_thrust"):
-    """Yawing moment left over at airspeed ``Va`` [m/s] with full rudder, and the balancing beta_k.
+def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"):
+    """Yawing moment left over at airspeed ``V_a`` [m/s] with full rudder, and the balancing beta_k.
 
     Returns
     -------
@@ -61,36 +60,33 @@ def balance_residual(model: GroundModel, Va: float, method: str = "aero_thrust")
         ``residual`` [N m] is positive when the failed engine's yaw wins (the rudder cannot hold
         the airplane straight), negative when the rudder has margin; beta_k [rad]; rudder [rad].
     """
-    p = model.p
-    side = p[P.RSIGN]
-    q = 0.5 * p[P.RHO] * Va * Va
-    qS, qSb = q * p[P.S], q * p[P.S] * p[P.B]
-    delta_r = side * full_rudder(q, p, model.rudder_q, model.rudder_limit)
-    T_sum, L_T, M_T, N_T = _thrust_moments(model, Va, q)
+    params = model.params
+    side = params.rudder_sign
+    q = 0.5 * params.air_density * V_a * V_a
+    qSb = q * params.wing_area * params.span
+    tables = model.tables
+    delta_r = side * full_rudder(q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    thrust = np.zeros(len(model.engine_names))
+
+    def loads(beta, delta_a, delta_e, on_wheels):
+        # Straight run, no wind: r = 0, the path along the airflow (V_k = V_a, beta_k = beta).
+        return forces_and_moments(_SPOOLED_DOWN, V_a, beta, 0.0, V_a, beta, delta_r, delta_a, delta_e, params,
+                                  tables, on_wheels, thrust)
+
     if method == "aero_thrust":
-        beta, delta_a = _solve_beta_aileron(p, delta_r, L_T, qSb)
-        N = qSb * (p[P.CNB] * beta + p[P.CNDR] * delta_r + p[P.CNDA] * delta_a) + N_T
-        return side * N, beta, delta_r
+        L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)[1]
+        beta, delta_a = _solve_beta_aileron(params, delta_r, L_T, qSb)
+        return side * loads(beta, delta_a, 0.0, False).N, beta, delta_r
     if method != "with_tires":
         raise ValueError(f"unknown balance method {method!r}; use one of {_METHODS}")
 
-    qSc = qS * p[P.C]
-    N_total = p[P.MASS] * p[P.G] - p[P.CL] * qS - T_sum * math.sin(p[P.PHIT])
-
     def forces(beta):
-        # Wings level: the aileron cancels the aerodynamic and thrust rolling moment.
-        delta_a = -(p[P.CLB] * beta + p[P.CLDR] * delta_r + L_T / qSb) / p[P.CLDA]
-        delta_a = min(max(delta_a, -p[P.DAMAX]), p[P.DAMAX])
-        L_A = qSb * (p[P.CLB] * beta + p[P.CLDR] * delta_r + p[P.CLDA] * delta_a)
-        M_0, M_de = p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc
-        N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(Va, beta, 0.0, N_total, L_A + L_T, M_0, M_de,
-                                                  elevator_command(N_total, M_0, M_de, p), p, model.tire_slip,
-                                                  model.tire_K)
-        F_L, F_R, F_n = c_L * N_L, c_R * N_R, c_n * N_n
-        Y = qS * (p[P.CYB] * beta + p[P.CYDR] * delta_r + p[P.CYDA] * delta_a) + F_L + F_R + F_n
-        N = (qSb * (p[P.CNB] * beta + p[P.CNDR] * delta_r + p[P.CNDA] * delta_a) + N_T
-             - p[P.XM] * (F_L + F_R) + p[P.XN] * F_n + p[P.YM] * p[P.MU] * (N_R - N_L))
-        return Y, N
+        # The pilot's aileron keeps the wings level, his elevator the nose wheel lightly loaded (eqs 22-23).
+        off = loads(beta, 0.0, 0.0, False)
+        delta_a = aileron_command(True, qSb, off.L_without_aileron, params)
+        on = loads(beta, delta_a, elevator_command(off.wheel_load, off.M_0, off.M_de, params), True)
+        # ref. [4]'s side force, body axes: the aerodynamic side force (eq. 2) and the tires'
+        return on.side_force + on.F_y_wheels, on.N
 
     from scipy.optimize import brentq  # on first use: scipy.optimize is a third of the import time
 
@@ -141,7 +137,7 @@ def balance_vmcg(
 def _balance_one(model: GroundModel, method: str, V_max: float) -> BalanceResult:
     from scipy.optimize import brentq
 
-    f = lambda V: balance_residual(model, V, method)[0]  # noqa: E731
+    f = lambda V_a: balance_residual(model, V_a, method)[0]  # noqa: E731
     speeds = np.arange(2.0, V_max + 1e-9, 4.0)  # the residual is smooth: bracket coarsely, then brentq
     values = np.array([f(V) for V in speeds])
     crossing = np.nonzero((values[:-1] > 0) & (values[1:] <= 0))[0]

@@ -1,73 +1,97 @@
 """Forces and moments on the airplane in the takeoff run (HUANG 2011, eqs 2-20), compiled.
 
 Body axes x forward, y right, z down, origin at the CG; moments L, M, N about x, y, z. The
-functions take the parameter vector of :mod:`flighttest.ground.parameters` and return plain
-floats, so that :mod:`flighttest.ground.model` can assemble eq. 1 without allocating.
+functions take the :class:`~flighttest.ground.parameters.GroundParameters` of a point (and the
+tables they read) and return plain floats (or a :class:`Loads`), so that the equations of motion
+(:mod:`flighttest.ground.model`) and the balance method (:mod:`flighttest.ground.balance`) sum
+the same forces without allocating. :func:`forces_and_moments` is that one sum.
+
+The small functions are inlined into their callers by numba (``inline="always"``): the
+parameters are a named tuple that a compiled call would copy, and the arrays a call passes are
+reference-counted: called, not inlined, they made the derivative take 1.8 times as long.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 from numba import njit
 
-from .parameters import P
+__all__ = ["airflow", "aerodynamics", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
+           "Loads", "forces_and_moments"]
 
-__all__ = ["airflow", "aerodynamics", "engine_thrust", "tire_side_force_ratio", "gear_loads"]
 
-
-@njit(cache=True)
-def airflow(V, chi, psi, p):
-    """Airspeed [m/s] and aerodynamic sideslip [rad] from path speed, track, heading and wind.
+@njit(cache=True, inline="always")
+def airflow(V_k, chi, psi, params):
+    """Airspeed V_a [m/s] and aerodynamic sideslip beta [rad] from path speed, track, heading and wind.
 
     HUANG 2011 eqs 5-6: V_ab = L_bk [V_k 0 0]^T - L_bg w_g, V_a = |V_ab|, beta = asin(v / V_a).
     The ground is level, so only the yaw rotation (heading psi) relates ground and body axes.
     """
-    ax = V * math.cos(chi) - p[P.WX]
-    ay = V * math.sin(chi) - p[P.WY]
+    ax = V_k * math.cos(chi) - params.wind_x
+    ay = V_k * math.sin(chi) - params.wind_y
     cp, sp = math.cos(psi), math.sin(psi)
     u = ax * cp + ay * sp
     v = -ax * sp + ay * cp
-    Va = math.sqrt(u * u + v * v)
-    beta = math.asin(v / Va) if Va > 0.0 else 0.0
-    return Va, beta
+    V_a = math.sqrt(u * u + v * v)
+    beta = math.asin(v / V_a) if V_a > 0.0 else 0.0
+    return V_a, beta
 
 
-@njit(cache=True)
-def aerodynamics(Va, beta, r, delta_r, delta_a, p):
-    """Aerodynamic force (body x, y, z) [N] and moments L, N [N m] without the elevator part.
+@njit(cache=True, inline="always")
+def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
+    """Dynamic pressure q [Pa], drag D, side force C, lift [N], and the moments L_A, N_A [N m].
 
-    HUANG 2011 eqs 2-4: drag along the airflow, side force along body y, lift up; coefficients
-    linear in sideslip, rudder, aileron and yaw rate r b / (2 V_a). The pitching moment is left
-    to the gear balance (:func:`gear_loads`) since the elevator closes it.
+    HUANG 2011 eqs 2 and 4: coefficients linear in sideslip, rudder, aileron and yaw rate
+    r b / (2 V_a). The pitching moment is left to the gear balance (:func:`gear_loads`) since the
+    elevator closes it.
     """
-    q = 0.5 * p[P.RHO] * Va * Va
-    qS = q * p[P.S]
-    C_Y = p[P.CYB] * beta + p[P.CYDR] * delta_r + p[P.CYDA] * delta_a
-    rhat = r * p[P.B] / (2.0 * Va) if Va > 1.0 else 0.0
-    C_n = p[P.CNB] * beta + p[P.CNDR] * delta_r + p[P.CNDA] * delta_a + p[P.CNR] * rhat
-    C_l = p[P.CLB] * beta + p[P.CLDR] * delta_r + p[P.CLDA] * delta_a
-    D = p[P.CD] * qS
-    Fx = -D * math.cos(beta)
-    Fy = -D * math.sin(beta) + C_Y * qS
-    Fz = -p[P.CL] * qS
-    return q, Fx, Fy, Fz, C_l * qS * p[P.B], C_n * qS * p[P.B]
+    q = 0.5 * params.air_density * V_a * V_a
+    qS = q * params.wing_area
+    C_Y = params.C_Y_beta * beta + params.C_Y_dr * delta_r + params.C_Y_da * delta_a
+    rhat = r * params.span / (2.0 * V_a) if V_a > 1.0 else 0.0
+    C_n = params.C_n_beta * beta + params.C_n_dr * delta_r + params.C_n_da * delta_a + params.C_n_r * rhat
+    C_l = params.C_l_beta * beta + params.C_l_dr * delta_r + params.C_l_da * delta_a
+    return q, params.C_D * qS, C_Y * qS, params.C_L * qS, C_l * qS * params.span, C_n * qS * params.span
 
 
-@njit(cache=True)
-def engine_thrust(i, t, Va, q, p):
+@njit(cache=True, inline="always")
+def engine_thrust(i, t, V_a, q, params):
     """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
 
     Available thrust T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2). The failed engine follows the
     first-order lag of HUANG 2011 eq. 25 from T_i0 toward its windmilling drag -C_D,wm q S:
     T = -D_wm + (T_i0 + D_wm) exp(-t / T_p).
     """
-    lapse = 1.0 + p[P.K1] * Va + p[P.K2] * Va * Va
-    available = p[P.T0] * max(lapse, 0.0)
-    if i != int(p[P.FAILED]):
+    lapse = 1.0 + params.speed_lapse * V_a + params.speed_lapse_2 * V_a * V_a
+    available = params.static_thrust * max(lapse, 0.0)
+    if i != params.failed_engine:
         return available
-    drag = p[P.CDWM] * q * p[P.S]
-    return -drag + (available + drag) * math.exp(-t / p[P.TP])
+    drag = params.windmill_drag_coefficient * q * params.wing_area
+    return -drag + (available + drag) * math.exp(-t / params.spool_down_time_constant)
+
+
+@njit(cache=True, inline="always")
+def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust):
+    """Thrust of each engine into ``thrust`` [N]; returns their sum [N] and moments L_T, M_T, N_T [N m].
+
+    HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at
+    ``engine_lateral[i]`` (y_Ti, right positive) and ``engine_thrust_height[i]`` (l_T) above the CG [m].
+    """
+    cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
+    T_sum = 0.0
+    N_T = 0.0
+    L_T = 0.0
+    M_T = 0.0
+    for i in range(engine_lateral.shape[0]):
+        T_i = engine_thrust(i, t, V_a, q, params)
+        thrust[i] = T_i
+        T_sum += T_i
+        N_T -= T_i * engine_lateral[i] * cphi
+        L_T -= T_i * engine_lateral[i] * sphi
+        M_T -= T_i * engine_thrust_height[i] * cphi
+    return T_sum, L_T, M_T, N_T
 
 
 @njit(cache=True)
@@ -90,7 +114,7 @@ def tire_side_force_ratio(slip, tire_slip, tire_K):
 
 
 @njit(cache=True)
-def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, delta_e, p, tire_slip, tire_K):
+def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e, params, tire_slip, tire_K):
     """Wheel loads and tire forces from the vertical, roll and pitch balances (HUANG 2011 eqs 13-18).
 
     Once the slip angle of each wheel is known from the kinematics (eqs 15-17), every friction
@@ -100,9 +124,9 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, delta_e, p, 
 
     Parameters
     ----------
-    V, beta_k, r : float
+    V_k, beta_k, r : float
         Path speed [m/s], path sideslip [rad], yaw rate [rad/s].
-    N_total : float
+    wheel_load : float
         Sum of the normal loads = weight - lift - thrust lift [N] (eq. 13, z row).
     L_applied : float
         Rolling moment of aerodynamics and thrust [N m] (eq. 13, roll row).
@@ -112,30 +136,111 @@ def gear_loads(V, beta_k, r, N_total, L_applied, M_applied_0, M_de, delta_e, p, 
         Pitching moment per radian of elevator [N m/rad].
     delta_e : float
         Elevator deflection [rad] (the pilot's, :func:`flighttest.ground.pilot.elevator_command`).
+    tire_slip, tire_K : ndarray
+        The tire table: slip angles [rad] and K [1/rad] (:func:`tire_side_force_ratio`).
 
     Returns
     -------
     N_L, N_R, N_n, c_L, c_R, c_n : float
         Normal loads [N] and side-force ratios F_y / N [-].
     """
-    xm, xn, ym, h, mu = p[P.XM], p[P.XN], p[P.YM], p[P.H], p[P.MU]
-    cb, sb = V * math.cos(beta_k), V * math.sin(beta_k)
+    xm, xn, ym = params.main_gear_arm, params.nose_gear_arm, params.main_gear_half_track
+    h, mu = params.cg_height, params.rolling_friction
+    cb, sb = V_k * math.cos(beta_k), V_k * math.sin(beta_k)
     # eqs 15-16: main wheels at (-x_m, -/+ y_m); eq. 17: nose wheel at (x_n, 0), delta_n = 0.
     c_L = tire_side_force_ratio(math.atan2(sb - xm * r, cb + ym * r), tire_slip, tire_K)
     c_R = tire_side_force_ratio(math.atan2(sb - xm * r, cb - ym * r), tire_slip, tire_K)
     c_n = 0.0
-    if p[P.NOSE_FIXED] > 0.5:
+    if params.nose_wheel_fixed:
         c_n = tire_side_force_ratio(math.atan2(sb + xn * r, cb), tire_slip, tire_K)
-    if N_total <= 0.0:
+    if wheel_load <= 0.0:
         return 0.0, 0.0, 0.0, c_L, c_R, c_n
     # Pitch balance, eq. 14 M row with F_x = -mu N:  M_app - x_m N_m + x_n N_n - h mu N_total = 0,
     # N_m = N_total - N_n  =>  N_n (x_m + x_n) = (x_m + h mu) N_total - M_app.
-    N_n = ((xm + h * mu) * N_total - (M_applied_0 + M_de * delta_e)) / (xm + xn)
-    N_n = min(max(N_n, 0.0), N_total)
-    N_m = N_total - N_n
+    N_n = ((xm + h * mu) * wheel_load - (M_applied_0 + M_de * delta_e)) / (xm + xn)
+    N_n = min(max(N_n, 0.0), wheel_load)
+    N_m = wheel_load - N_n
     # Roll balance, eq. 14 L row: L_app + y_m (N_L - N_R) - h (c_L N_L + c_R N_R + c_n N_n) = 0,
     # with N_L = N_m / 2 + d, N_R = N_m / 2 - d.
     denom = 2.0 * ym - h * (c_L - c_R)
     d = (-L_applied + h * (0.5 * (c_L + c_R) * N_m + c_n * N_n)) / denom
     d = min(max(d, -0.5 * N_m), 0.5 * N_m)
     return 0.5 * N_m + d, 0.5 * N_m - d, N_n, c_L, c_R, c_n
+
+
+class Loads(NamedTuple):
+    """Forces and moments on the airplane at one instant (:func:`forces_and_moments`), body axes."""
+
+    q: float  #: dynamic pressure [Pa]
+    F_x: float  #: sum of the forces along body x: aerodynamic, thrust, wheels (eq. 1, x row before L_kb) [N]
+    F_y: float  #: sum of the forces along body y (eq. 1, y row before L_kb) [N]
+    N: float  #: yawing moment N_A + N_T + N_W (eq. 1, N row), nose right positive [N m]
+    side_force: float  #: aerodynamic side force C = C_Y q S (eq. 2), without the drag's body-y part [N]
+    F_y_wheels: float  #: tire side forces F_mLy + F_mRy + F_ny (eq. 19) [N]
+    L_without_aileron: float  #: rolling moment of aerodynamics and thrust less the aileron's [N m]
+    wheel_load: float  #: load on the wheels = weight - lift - thrust lift (eq. 13, z row) [N]
+    M_0: float  #: pitching moment of aerodynamics (elevator neutral) and thrust [N m]
+    M_de: float  #: pitching moment per radian of elevator [N m/rad]
+    N_main_left: float  #: normal load, left main gear [N]
+    N_main_right: float  #: normal load, right main gear [N]
+    N_nose: float  #: normal load, nose gear [N]
+    Fy_main_left: float  #: tire side force, left main gear, body y [N]
+    Fy_main_right: float  #: tire side force, right main gear, body y [N]
+    Fy_nose: float  #: tire side force, nose gear, body y [N]
+
+
+@njit(cache=True, inline="always")
+def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, params, tables, on_wheels, thrust):
+    """The sum of the forces and moments on the airplane: the right-hand sides of HUANG 2011 eq. 1.
+
+    Aerodynamics (eqs 2-4), thrust (eqs 7, 9) and, ``on_wheels``, the wheels (eqs 13-20);
+    gravity has no component in the ground plane (eqs 10-12). Forces stay in body axes: the
+    caller projects them on its axes (L_kb of eqs 8 and 19 for the equations of motion).
+
+    Parameters
+    ----------
+    t : float
+        Time since the engine cut [s] (the failed engine's spool-down, eq. 25).
+    V_k, beta_k, r : float
+        Path speed [m/s], path sideslip chi - psi [rad], yaw rate, nose right positive [rad/s].
+    V_a, beta : float
+        Airspeed [m/s] and aerodynamic sideslip [rad] (:func:`airflow`).
+    delta_r, delta_a, delta_e : float
+        Rudder (trailing edge left positive), aileron (rolling right positive) and elevator
+        (trailing edge down positive) [rad].
+    params, tables : GroundParameters, GroundTables
+        The point (:mod:`flighttest.ground.parameters`).
+    on_wheels : bool
+        Include the wheels; False: aerodynamic and thrust forces only (in the air).
+    thrust : ndarray
+        Receives the thrust of each engine [N].
+
+    Returns
+    -------
+    Loads
+    """
+    q, D, C, lift, L_A, N_A = aerodynamics(V_a, beta, r, delta_r, delta_a, params)
+    T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)
+    cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
+    # eq. 3 with the airflow at beta, eq. 7: aerodynamic and thrust forces in body axes
+    F_x = -D * math.cos(beta) + T_sum * cphi
+    F_y = -D * math.sin(beta) + C
+    F_z = -lift - T_sum * sphi
+    qSc = q * params.wing_area * params.mac
+    wheel_load = params.mass * params.gravity + F_z
+    M_0, M_de = params.C_m_0 * qSc + M_T, params.C_m_de * qSc
+    N_L = N_R = N_n = Fy_L = Fy_R = Fy_n = N_W = 0.0
+    if on_wheels:
+        N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(V_k, beta_k, r, wheel_load, L_A + L_T, M_0, M_de, delta_e, params,
+                                                  tables.tire_slip, tables.tire_K)
+        mu = params.rolling_friction
+        # eqs 15-17: F_x = -mu N, F_y = c N for each wheel; eq. 19: their sums
+        Fy_L, Fy_R, Fy_n = c_L * N_L, c_R * N_R, c_n * N_n
+        F_x += -mu * (N_L + N_R + N_n)
+        F_y += Fy_L + Fy_R + Fy_n
+        # eq. 20, N row: main wheels at x = -x_m, y = -/+ y_m; nose wheel at x = x_n, y = 0.
+        N_W = (-params.main_gear_arm * (Fy_L + Fy_R) + params.nose_gear_arm * Fy_n
+               + params.main_gear_half_track * mu * (N_R - N_L))
+    L_without_aileron = L_A - params.C_l_da * delta_a * q * params.wing_area * params.span + L_T
+    return Loads(q, F_x, F_y, N_A + N_T + N_W, C, Fy_L + Fy_R + Fy_n, L_without_aileron, wheel_load, M_0, M_de,
+                 N_L, N_R, N_n, Fy_L, Fy_R, Fy_n)

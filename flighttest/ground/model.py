@@ -1,17 +1,19 @@
 """Equations of motion of the takeoff run (HUANG 2011 eq. 1) as a compiled state derivative.
 
-State (SI): x, y position of the CG on the runway (x along the centerline from the cut, y right
-of it), V path speed, chi track angle, psi heading (both from the runway direction, right / nose
-right positive), r yaw rate, and the rudder, aileron and elevator deflections behind their lags.
+State (SI, :class:`State`): x_e, y_e position of the CG on the runway (x_e along the centerline
+from the cut, y_e right of it), V_k path speed, chi track angle, psi heading (both from the
+runway direction, right / nose right positive), r yaw rate, and the rudder, aileron and elevator
+deflections behind their lags.
 
-    m dV/dt     = A_xk + T_xk + G_xk + W_xk
-    m V dchi/dt = A_yk + T_yk + G_yk + W_yk
-    I_z dr/dt   = N_A + N_T + N_W
-    dpsi/dt = r,  dx/dt = V cos chi,  dy/dt = V sin chi
+    m dV_k/dt     = A_xk + T_xk + G_xk + W_xk
+    m V_k dchi/dt = A_yk + T_yk + G_yk + W_yk
+    I_z dr/dt     = N_A + N_T + N_W
+    dpsi/dt = r,  dx_e/dt = V_k cos chi,  dy_e/dt = V_k sin chi
 
 The vertical, roll and pitch rows of eq. 1 are the static balances that give the wheel loads.
-Forces are summed in body axes and projected on the path axes through the path sideslip
-beta_k = chi - psi (L_kb of eqs 8 and 19). Gravity has no component in the ground plane.
+Forces are summed in body axes (:func:`flighttest.ground.forces.forces_and_moments`) and
+projected on the path axes through the path sideslip beta_k = chi - psi (L_kb of eqs 8 and 19).
+Gravity has no component in the ground plane.
 """
 
 from __future__ import annotations
@@ -21,120 +23,100 @@ from enum import IntEnum
 
 from numba import njit
 
-from .forces import aerodynamics, airflow, engine_thrust, gear_loads
-from .parameters import P
+from .forces import airflow, forces_and_moments
 from .pilot import aileron_command, elevator_command, rudder_command
 
-__all__ = ["S", "A", "derivatives", "N_STATE"]
+__all__ = ["State", "Output", "derivatives", "N_STATE", "n_outputs"]
 
 
-class S(IntEnum):
-    """Indices into the state vector."""
+class State(IntEnum):
+    """Slots of the state vector (symbols of ``docs/nomenclature.md``)."""
 
-    X = 0
-    Y = 1
-    V = 2
-    CHI = 3
-    PSI = 4
-    R = 5
-    DR = 6
-    DA = 7
-    DE = 8
-
-
-N_STATE = 9
+    X_E = 0  #: distance along the runway from the cut [m]
+    Y_E = 1  #: lateral deviation of the CG from the centerline, right positive [m]
+    V_K = 2  #: path (ground) speed V_k [m/s]
+    CHI = 3  #: track angle from the runway direction, right positive [rad]
+    PSI = 4  #: heading from the runway direction, nose right positive [rad]
+    R = 5  #: yaw rate, nose right positive [rad/s]
+    DELTA_R = 6  #: rudder, trailing edge left positive [rad]
+    DELTA_A = 7  #: aileron, rolling right positive [rad]
+    DELTA_E = 8  #: elevator, trailing edge down positive [rad]
 
 
-class A(IntEnum):
-    """Indices into the auxiliary output vector (thrusts follow at ``A.THRUST + i``)."""
+N_STATE = len(State)
 
-    VA = 0
-    BETA = 1
-    Q = 2
-    NL = 3
-    NR = 4
-    NN = 5
-    FYL = 6
-    FYR = 7
-    FYN = 8
-    THRUST = 9
+
+class Output(IntEnum):
+    """Slots of the output vector written beside each derivative (thrusts from ``THRUST`` on, one per engine)."""
+
+    V_A = 0  #: airspeed [m/s] (true)
+    BETA = 1  #: aerodynamic sideslip [rad]
+    Q = 2  #: dynamic pressure [Pa]
+    N_MAIN_LEFT = 3  #: normal load, left main gear [N]
+    N_MAIN_RIGHT = 4  #: normal load, right main gear [N]
+    N_NOSE = 5  #: normal load, nose gear [N]
+    FY_MAIN_LEFT = 6  #: tire side force, left main gear, body y [N]
+    FY_MAIN_RIGHT = 7  #: tire side force, right main gear, body y [N]
+    FY_NOSE = 8  #: tire side force, nose gear, body y [N]
+    THRUST = 9  #: thrust of engine 0 [N]; engine i at THRUST + i
+
+
+def n_outputs(n_engines: int) -> int:
+    """Length of the output vector for ``n_engines`` engines."""
+    return Output.THRUST + n_engines
 
 
 @njit(cache=True)
-def derivatives(t, s, reacted, p, engine_y, engine_lt, tire_slip, tire_K, rudder_q, rudder_limit, ds, aux):
-    """Write ds/dt into ``ds`` and the auxiliary outputs into ``aux``.
+def derivatives(t, state, reacted, params, tables, d_state, outputs):
+    """Write d(state)/dt into ``d_state`` and the outputs (:class:`Output`) into ``outputs``.
 
     Parameters
     ----------
     t : float
         Time since the engine cut [s].
-    s : ndarray
-        State (see :class:`S`).
+    state : ndarray
+        State (see :class:`State`).
     reacted : bool
         Whether the pilot has reacted (t > t_pd); passed explicitly so that an integration step
         ending exactly at t_pd uses the pre-reaction command throughout (no step straddles it).
+    params, tables : GroundParameters, GroundTables
+        The point (:mod:`flighttest.ground.parameters`).
+    d_state, outputs : ndarray
+        Receive the derivative (per second) and the outputs.
     """
-    V, chi, psi, r = s[S.V], s[S.CHI], s[S.PSI], s[S.R]
-    delta_r, delta_a = s[S.DR], s[S.DA]
+    V_k, chi, psi, r = state[State.V_K], state[State.CHI], state[State.PSI], state[State.R]
+    delta_r, delta_a, delta_e = state[State.DELTA_R], state[State.DELTA_A], state[State.DELTA_E]
     beta_k = chi - psi
-    Va, beta = airflow(V, chi, psi, p)
-    q, Fx, Fy, Fz, L_A, N_A = aerodynamics(Va, beta, r, delta_r, delta_a, p)
-
-    # Thrust, eqs 7 and 9: along the thrust line inclined phi_T nose up.
-    cphi, sphi = math.cos(p[P.PHIT]), math.sin(p[P.PHIT])
-    T_sum = 0.0
-    N_T = 0.0
-    L_T = 0.0
-    M_T = 0.0
-    for i in range(engine_y.shape[0]):
-        T_i = engine_thrust(i, t, Va, q, p)
-        aux[A.THRUST + i] = T_i
-        T_sum += T_i
-        N_T -= T_i * engine_y[i] * cphi
-        L_T -= T_i * engine_y[i] * sphi
-        M_T -= T_i * engine_lt[i] * cphi
-    Fx += T_sum * cphi
-    Fz -= T_sum * sphi
-
-    # Wheels, eqs 13-18: the normal loads carry weight less lift and thrust lift.
-    qSc = q * p[P.S] * p[P.C]
-    N_total = p[P.MASS] * p[P.G] + Fz
-    M_0, M_de = p[P.CM0] * qSc + M_T, p[P.CMDE] * qSc
-    delta_e = s[S.DE]
-    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(V, beta_k, r, N_total, L_A + L_T, M_0, M_de, delta_e, p,
-                                              tire_slip, tire_K)
-    mu = p[P.MU]
-    Fy_L, Fy_R, Fy_n = c_L * N_L, c_R * N_R, c_n * N_n
-    Fx += -mu * (N_L + N_R + N_n)
-    Fy += Fy_L + Fy_R + Fy_n
-    # eq. 20, N row: main wheels at x = -x_m, y = -/+ y_m; nose wheel at x = x_n, y = 0.
-    N_W = -p[P.XM] * (Fy_L + Fy_R) + p[P.XN] * Fy_n + p[P.YM] * mu * (N_R - N_L)
+    V_a, beta = airflow(V_k, chi, psi, params)
+    loads = forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, params, tables, True,
+                               outputs[Output.THRUST:])
 
     # Path axes (L_kb): rotate the body-axis forces by the path sideslip beta_k.
     cb, sb = math.cos(beta_k), math.sin(beta_k)
-    X_k = Fx * cb + Fy * sb
-    Y_k = -Fx * sb + Fy * cb
-    m = p[P.MASS]
-    ds[S.X] = V * math.cos(chi)
-    ds[S.Y] = V * math.sin(chi)
-    ds[S.V] = X_k / m
-    ds[S.CHI] = Y_k / (m * V)
-    ds[S.PSI] = r
-    ds[S.R] = (N_A + N_T + N_W) / p[P.IZ]
-    # Pilot and actuators (eqs 21-22, Fig. 3).
-    dr_cmd = rudder_command(reacted, q, p, rudder_q, rudder_limit)
-    da_cmd = aileron_command(reacted, q * p[P.S] * p[P.B], L_A - p[P.CLDA] * delta_a * q * p[P.S] * p[P.B] + L_T, p)
-    ds[S.DR] = (dr_cmd - delta_r) / p[P.TR]
-    ds[S.DA] = (da_cmd - delta_a) / p[P.TA]
-    ds[S.DE] = (elevator_command(N_total, M_0, M_de, p) - delta_e) / p[P.TE]  # eq. 23, Fig. 3
+    X_k = loads.F_x * cb + loads.F_y * sb
+    Y_k = -loads.F_x * sb + loads.F_y * cb
+    m = params.mass
+    d_state[State.X_E] = V_k * math.cos(chi)
+    d_state[State.Y_E] = V_k * math.sin(chi)
+    d_state[State.V_K] = X_k / m
+    d_state[State.CHI] = Y_k / (m * V_k)
+    d_state[State.PSI] = r
+    d_state[State.R] = loads.N / params.yaw_inertia
+    # Pilot and actuators (eqs 21-23, Fig. 3).
+    q = loads.q
+    rudder = rudder_command(reacted, q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    aileron = aileron_command(reacted, q * params.wing_area * params.span, loads.L_without_aileron, params)
+    elevator = elevator_command(loads.wheel_load, loads.M_0, loads.M_de, params)
+    d_state[State.DELTA_R] = (rudder - delta_r) / params.rudder_time_constant
+    d_state[State.DELTA_A] = (aileron - delta_a) / params.aileron_time_constant
+    d_state[State.DELTA_E] = (elevator - delta_e) / params.elevator_time_constant
 
-    aux[A.VA] = Va
-    aux[A.BETA] = beta
-    aux[A.Q] = q
-    aux[A.NL] = N_L
-    aux[A.NR] = N_R
-    aux[A.NN] = N_n
-    aux[A.FYL] = Fy_L
-    aux[A.FYR] = Fy_R
-    aux[A.FYN] = Fy_n
-
+    outputs[Output.V_A] = V_a
+    outputs[Output.BETA] = beta
+    outputs[Output.Q] = q
+    outputs[Output.N_MAIN_LEFT] = loads.N_main_left
+    outputs[Output.N_MAIN_RIGHT] = loads.N_main_right
+    outputs[Output.N_NOSE] = loads.N_nose
+    outputs[Output.FY_MAIN_LEFT] = loads.Fy_main_left
+    outputs[Output.FY_MAIN_RIGHT] = loads.Fy_main_right
+    outputs[Output.FY_NOSE] = loads.Fy_nose

@@ -1,17 +1,18 @@
 """The numeric ground-run model of one test point: an aircraft at a CG, weight and atmosphere.
 
 :func:`build_model` turns an :class:`~flighttest.aircraft.Aircraft` and
-:class:`~flighttest.conditions.GroundConditions` into flat float arrays that the compiled
-equations of motion (:mod:`flighttest.ground.model`) read by index. Everything point-specific is
-resolved here once: arms from the test CG, moment coefficients transferred to that CG, air density,
-thrust at the density ratio, wind components, the rudder direction.
+:class:`~flighttest.conditions.GroundConditions` into :class:`GroundParameters` and
+:class:`GroundTables`, the named floats and tables that the compiled equations of motion
+(:mod:`flighttest.ground.model`) read.
+Everything point-specific is resolved here once: arms from the test CG, moment coefficients
+transferred to that CG, air density, thrust at the density ratio, wind components, the rudder
+direction. Symbols are those of HUANG 2011 and ``docs/nomenclature.md``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import IntEnum
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple, get_type_hints
 
 import numpy as np
 
@@ -23,71 +24,92 @@ from ..critical_engine import engine_index
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
-__all__ = ["GroundModel", "build_model", "P"]
+__all__ = ["GroundParameters", "GroundTables", "GroundModel", "build_model", "NO_ENGINE"]
+
+#: ``GroundParameters.failed_engine`` when all engines run.
+NO_ENGINE = -1
 
 
-class P(IntEnum):
-    """Indices into the parameter vector (all SI)."""
+class GroundParameters(NamedTuple):
+    """Everything the compiled ground-run model reads, SI, for one test point and failed engine.
 
-    MASS = 0  # m [kg]
-    IZ = 1  # I_z [kg m^2]
-    S = 2  # wing area [m^2]
-    B = 3  # span [m]
-    C = 4  # MAC [m]
-    RHO = 5  # air density [kg/m^3]
-    G = 6  # gravity [m/s^2]
-    MU = 7  # rolling friction [-]
-    H = 8  # CG height above ground z_cg [m]
-    XM = 9  # main gear aft of the CG, x_m [m] (HUANG eq. 14)
-    XN = 10  # nose gear forward of the CG, x_n [m]
-    YM = 11  # half main-gear track y_mL = y_mR [m]
-    CL = 12
-    CD = 13
-    CM0 = 14  # about the test CG
-    CMDE = 15
-    CYB = 16
-    CYDR = 17
-    CYDA = 18
-    CNB = 19  # about the test CG
-    CNDR = 20  # about the test CG
-    CNDA = 21
-    CNR = 22
-    CLB = 23
-    CLDR = 24
-    CLDA = 25
-    T0 = 26  # static thrust of one engine at this density [N]
-    K1 = 27  # thrust speed lapse [s/m]
-    K2 = 28  # [s^2/m^2]
-    PHIT = 29  # installation angle phi_T [rad]
-    TP = 30  # engine spool-down time constant T_p [s]
-    CDWM = 31  # windmilling drag coefficient of the failed engine [-]
-    TR = 32  # rudder time constant T_r [s]
-    TA = 33  # aileron time constant [s]
-    DRMAX = 34  # rudder limit [rad]
-    DAMAX = 35  # aileron limit [rad]
-    DEMAX = 36  # elevator limit [rad]
-    NNLOAD = 37  # nose-wheel load the pilot holds, fraction of the load on the wheels [-]
-    NOSE_FIXED = 38  # 1: nose wheel fixed along the body axis, 0: castoring
-    WX = 39  # wind velocity (direction the air moves), along the runway [m/s]
-    WY = 40  # wind velocity, right of the runway [m/s]
-    RSIGN = 41  # +1: rudder trailing edge left after the reaction (right engine failed), -1 mirror
-    FAILED = 42  # index of the failed engine, -1 for none
-    DR0 = 43  # rudder held before the reaction (crosswind trim) [rad]
-    VR = 44  # rotation speed as true airspeed [m/s]
-    TE = 45  # elevator time constant [s]
+    A named tuple of floats, which numba passes to compiled functions as they are (fields by name,
+    no lookup at run time). Moment coefficients are about the test CG; derivatives per radian.
+    Replace fields with ``params._replace(name=value)``.
+    """
+
+    mass: float  #: m [kg]
+    yaw_inertia: float  #: I_z about the CG [kg m^2]
+    wing_area: float  #: S [m^2]
+    span: float  #: b [m]
+    mac: float  #: mean aerodynamic chord c [m]
+    air_density: float  #: rho [kg/m^3]
+    gravity: float  #: g [m/s^2]
+    rolling_friction: float  #: mu [-]
+    cg_height: float  #: z_cg, CG above the ground [m]
+    main_gear_arm: float  #: x_m, main gear aft of the CG [m] (HUANG eq. 14)
+    nose_gear_arm: float  #: x_n, nose gear forward of the CG [m]
+    main_gear_half_track: float  #: y_m = y_mL = y_mR [m]
+    C_L: float  #: lift coefficient in the ground-run attitude [-]
+    C_D: float  #: drag coefficient [-]
+    C_m_0: float  #: pitching moment, elevator neutral [-]
+    C_m_de: float  #: per elevator [1/rad]
+    C_Y_beta: float  #: side force per sideslip [1/rad]
+    C_Y_dr: float  #: per rudder [1/rad]
+    C_Y_da: float  #: per aileron [1/rad]
+    C_n_beta: float  #: yawing moment per sideslip [1/rad]
+    C_n_dr: float  #: per rudder [1/rad]
+    C_n_da: float  #: per aileron [1/rad]
+    C_n_r: float  #: per r b / (2 V_a) [1/rad]
+    C_l_beta: float  #: rolling moment per sideslip [1/rad]
+    C_l_dr: float  #: per rudder [1/rad]
+    C_l_da: float  #: per aileron [1/rad]
+    static_thrust: float  #: T_0, static thrust of one engine at this density [N]
+    speed_lapse: float  #: k_1 of T_i0 = T_0 (1 + k_1 V_a + k_2 V_a^2) [s/m]
+    speed_lapse_2: float  #: k_2 [s^2/m^2]
+    thrust_angle: float  #: phi_T, thrust line nose up [rad] (eq. 7)
+    spool_down_time_constant: float  #: T_p of eq. 25 [s]
+    windmill_drag_coefficient: float  #: C_D,wm of the failed engine on wing area [-]
+    rudder_time_constant: float  #: T_r [s] (Fig. 3)
+    aileron_time_constant: float  #: [s]
+    elevator_time_constant: float  #: [s]
+    rudder_limit: float  #: full rudder, magnitude [rad]
+    aileron_limit: float  #: magnitude [rad]
+    elevator_limit: float  #: magnitude [rad]
+    nose_wheel_load: float  #: nose-wheel load the pilot holds, fraction of the load on the wheels [-]
+    nose_wheel_fixed: bool  #: True: fixed along the body axis (delta_n = 0); False: castoring
+    wind_x: float  #: wind velocity (where the air moves) along the runway [m/s]
+    wind_y: float  #: wind velocity right of the runway [m/s]
+    rudder_sign: float  #: +1: rudder trailing edge left after the reaction (right engine failed), -1 mirror, 0 none
+    failed_engine: int  #: index of the failed engine, :data:`NO_ENGINE` for none
+    rudder_trim: float  #: rudder held before the reaction (crosswind trim) [rad]
+    rotation_speed_tas: float  #: V_R as true airspeed [m/s]
+
+
+class GroundTables(NamedTuple):
+    """The tables of the compiled ground-run model (1-D float arrays): engines, tire, rudder schedule.
+
+    Apart from :class:`GroundParameters` because numba counts references to every array it passes:
+    each compiled function receives only the arrays it reads.
+    """
+
+    engine_lateral: np.ndarray  #: y_Ti, lateral position of each engine, right positive [m]
+    engine_thrust_height: np.ndarray  #: l_T of eq. 9, height of each thrust line above the CG [m]
+    tire_slip: np.ndarray  #: tire table slip angles [rad] (Fig. 2)
+    tire_K: np.ndarray  #: tire table K [1/rad]
+    rudder_schedule_q: np.ndarray  #: rudder-limit schedule, dynamic pressure [Pa] (empty: constant limit)
+    rudder_schedule_limit: np.ndarray  #: rudder-limit schedule, limit [rad]
+
+
+_FLOATS = frozenset(name for name, kind in get_type_hints(GroundParameters).items() if kind is float)
 
 
 @dataclass(frozen=True)
 class GroundModel:
-    """Numeric model of one ground run (flat arrays for the compiled equations)."""
+    """Numeric model of one ground run: the compiled model's parameters and what names them."""
 
-    p: np.ndarray  #: parameter vector, indexed by :class:`P`
-    engine_y: np.ndarray  #: lateral position of each engine from the CG, right positive [m]
-    engine_lt: np.ndarray  #: height of each thrust line above the CG, l_T of eq. 9 [m]
-    tire_slip: np.ndarray  #: tire table slip angles [rad]
-    tire_K: np.ndarray  #: tire table K [1/rad]
-    rudder_q: np.ndarray  #: rudder-limit schedule, dynamic pressure [Pa] (empty: constant limit)
-    rudder_limit: np.ndarray  #: rudder-limit schedule, limit [rad]
+    params: GroundParameters
+    tables: GroundTables
     engine_names: tuple[str, ...]
     failed_engine: str | None  #: None: all engines running
     atmosphere: Atmosphere
@@ -95,11 +117,11 @@ class GroundModel:
 
     def with_failed(self, engine: str | None, index: int | None) -> "GroundModel":
         """The same model with another failed engine (``None``: all engines running)."""
-        p = self.p.copy()
-        p[P.FAILED] = -1 if index is None else index
-        p[P.RSIGN] = 0.0 if index is None else float(np.sign(self.engine_y[index]))
-        return GroundModel(p, self.engine_y, self.engine_lt, self.tire_slip, self.tire_K, self.rudder_q,
-                           self.rudder_limit, self.engine_names, engine, self.atmosphere, self.t_pd)
+        params = self.params._replace(
+            failed_engine=NO_ENGINE if index is None else index,
+            rudder_sign=0.0 if index is None else float(np.sign(self.tables.engine_lateral[index])),
+        )
+        return GroundModel(params, self.tables, self.engine_names, engine, self.atmosphere, self.t_pd)
 
 
 def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine: str | None) -> GroundModel:
@@ -127,59 +149,69 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     # M_cg = M_ref + (x_cg - x_ref) L  =>  C_m,cg = C_m,ref + C_L (x_cg - x_ref) / c.
     dxb = (x_cg - x_ref) / g.span
     dxc = (x_cg - x_ref) / g.mac
-
-    p = np.zeros(len(P))
-    p[P.MASS] = conditions.mass
-    p[P.IZ] = aircraft.mass.yaw_inertia_at(conditions.mass)
-    p[P.S], p[P.B], p[P.C] = g.wing_area, g.span, g.mac
-    p[P.RHO] = atm.density
-    p[P.G] = G0
-    p[P.MU] = gear.rolling_friction if conditions.rolling_friction is None else conditions.rolling_friction
-    p[P.H] = g.cg_height
-    p[P.XM] = gear.main_station - x_cg
-    p[P.XN] = x_cg - gear.nose_station
-    p[P.YM] = 0.5 * gear.main_track
-    p[P.CL], p[P.CD] = ga.C_L, ga.C_D
-    p[P.CM0] = ga.C_m_0 + ga.C_L * dxc
-    p[P.CMDE] = ga.C_m_de
-    p[P.CYB], p[P.CYDR], p[P.CYDA] = ga.C_Y_beta, ga.C_Y_dr, ga.C_Y_da
-    p[P.CNB] = ga.C_n_beta + ga.C_Y_beta * dxb
-    p[P.CNDR] = ga.C_n_dr + ga.C_Y_dr * dxb
-    p[P.CNDA] = ga.C_n_da + ga.C_Y_da * dxb
-    p[P.CNR] = ga.C_n_r
-    p[P.CLB], p[P.CLDR], p[P.CLDA] = ga.C_l_beta, ga.C_l_dr, ga.C_l_da
-    p[P.T0] = prop.static_thrust * atm.density_ratio**prop.density_exponent
-    p[P.K1], p[P.K2] = prop.speed_lapse, prop.speed_lapse_2
-    p[P.PHIT] = prop.installation_angle
-    p[P.TP] = prop.spool_down_time_constant
-    p[P.CDWM] = prop.windmill_coefficient(g.wing_area)
-    p[P.TR], p[P.TA], p[P.TE] = ctl.rudder_time_constant, ctl.aileron_time_constant, ctl.elevator_time_constant
-    p[P.DRMAX], p[P.DAMAX], p[P.DEMAX] = ctl.rudder_limit, ctl.aileron_limit, ctl.elevator_limit
-    p[P.NNLOAD] = aircraft.takeoff.nose_wheel_load
+    schedule = ctl.rudder_schedule
     nose = conditions.nose_wheel or gear.nose_wheel
-    p[P.NOSE_FIXED] = 1.0 if nose == "fixed" else 0.0
-    # Wind blowing from `wind_from` (0 = headwind): the air moves toward -(cos, sin) of it.
-    p[P.WX] = -conditions.wind_speed * np.cos(conditions.wind_from)
-    p[P.WY] = -conditions.wind_speed * np.sin(conditions.wind_from)
     v_r = aircraft.takeoff.rotation_speed if conditions.rotation_speed is None else conditions.rotation_speed
-    p[P.VR] = float(cas_to_tas(v_r, atm))
-
-    if ctl.rudder_schedule is not None:
-        rq, rl = np.asarray(ctl.rudder_schedule.dynamic_pressure), np.asarray(ctl.rudder_schedule.limit)
-    else:
-        rq, rl = np.zeros(0), np.zeros(0)
-    model = GroundModel(
-        p=p,
-        engine_y=np.array([e.lateral for e in aircraft.engines]),
-        engine_lt=np.array([e.height - g.cg_height for e in aircraft.engines]),
+    values = dict(
+        mass=conditions.mass,
+        yaw_inertia=aircraft.mass.yaw_inertia_at(conditions.mass),
+        wing_area=g.wing_area,
+        span=g.span,
+        mac=g.mac,
+        air_density=atm.density,
+        gravity=G0,
+        rolling_friction=gear.rolling_friction if conditions.rolling_friction is None else conditions.rolling_friction,
+        cg_height=g.cg_height,
+        main_gear_arm=gear.main_station - x_cg,
+        nose_gear_arm=x_cg - gear.nose_station,
+        main_gear_half_track=0.5 * gear.main_track,
+        C_L=ga.C_L,
+        C_D=ga.C_D,
+        C_m_0=ga.C_m_0 + ga.C_L * dxc,
+        C_m_de=ga.C_m_de,
+        C_Y_beta=ga.C_Y_beta,
+        C_Y_dr=ga.C_Y_dr,
+        C_Y_da=ga.C_Y_da,
+        C_n_beta=ga.C_n_beta + ga.C_Y_beta * dxb,
+        C_n_dr=ga.C_n_dr + ga.C_Y_dr * dxb,
+        C_n_da=ga.C_n_da + ga.C_Y_da * dxb,
+        C_n_r=ga.C_n_r,
+        C_l_beta=ga.C_l_beta,
+        C_l_dr=ga.C_l_dr,
+        C_l_da=ga.C_l_da,
+        static_thrust=prop.static_thrust * atm.density_ratio**prop.density_exponent,
+        speed_lapse=prop.speed_lapse,
+        speed_lapse_2=prop.speed_lapse_2,
+        thrust_angle=prop.installation_angle,
+        spool_down_time_constant=prop.spool_down_time_constant,
+        windmill_drag_coefficient=prop.windmill_coefficient(g.wing_area),
+        rudder_time_constant=ctl.rudder_time_constant,
+        aileron_time_constant=ctl.aileron_time_constant,
+        elevator_time_constant=ctl.elevator_time_constant,
+        rudder_limit=ctl.rudder_limit,
+        aileron_limit=ctl.aileron_limit,
+        elevator_limit=ctl.elevator_limit,
+        nose_wheel_load=aircraft.takeoff.nose_wheel_load,
+        nose_wheel_fixed=nose == "fixed",
+        # Wind blowing from `wind_from` (0 = headwind): the air moves toward -(cos, sin) of it.
+        wind_x=-conditions.wind_speed * np.cos(conditions.wind_from),
+        wind_y=-conditions.wind_speed * np.sin(conditions.wind_from),
+        rudder_sign=0.0,
+        failed_engine=NO_ENGINE,
+        rudder_trim=0.0,
+        rotation_speed_tas=cas_to_tas(v_r, atm),
+    )
+    # Plain floats throughout (an int or numpy scalar would be a new type to numba: a recompile).
+    params = GroundParameters(**{k: float(v) if k in _FLOATS else v for k, v in values.items()})
+    tables = GroundTables(
+        engine_lateral=np.array([e.lateral for e in aircraft.engines], dtype=float),
+        engine_thrust_height=np.array([e.height - g.cg_height for e in aircraft.engines], dtype=float),
         tire_slip=np.asarray(gear.tire.slip, dtype=float),
         tire_K=np.asarray(gear.tire.K, dtype=float),
-        rudder_q=rq,
-        rudder_limit=rl,
-        engine_names=tuple(e.name for e in aircraft.engines),
-        failed_engine=None,
-        atmosphere=atm,
-        t_pd=conditions.t_pd,
+        rudder_schedule_q=np.asarray(schedule.dynamic_pressure if schedule else [], dtype=float),
+        rudder_schedule_limit=np.asarray(schedule.limit if schedule else [], dtype=float),
     )
+    model = GroundModel(params=params, tables=tables, engine_names=tuple(e.name for e in aircraft.engines), failed_engine=None,
+                        atmosphere=atm, t_pd=conditions.t_pd)
     index = None if failed_engine is None else engine_index(aircraft.engines, failed_engine)
     return model.with_failed(failed_engine, index)

@@ -11,21 +11,26 @@
   the deflection that holds the nose-wheel load at a light set fraction of the load on the
   wheels, within the elevator's limit (delta_e1 / delta_e2 of eq. 23 are whatever achieves that).
 - Surfaces follow their commands through first-order lags, 1 / (T s + 1) (Fig. 3).
+
+Signs: rudder positive trailing edge left, aileron positive rolling right, elevator positive
+trailing edge down; ``params`` is the point's :class:`~flighttest.ground.parameters.GroundParameters`.
+The commands are inlined into the equations of motion (see :mod:`flighttest.ground.forces`).
 """
 
 from __future__ import annotations
 
 from numba import njit
 
-from .parameters import P
-
-__all__ = ["rudder_command", "aileron_command", "elevator_command", "elevator_for_nose_load", "full_rudder"]
+__all__ = ["rudder_command", "aileron_command", "elevator_command", "full_rudder"]
 
 
-@njit(cache=True)
-def full_rudder(q, p, rudder_q, rudder_limit):
-    """Usable rudder [rad] at dynamic pressure ``q`` [Pa]: limit, or the pedal-force schedule."""
-    limit = p[P.DRMAX]
+@njit(cache=True, inline="always")
+def full_rudder(q, params, rudder_q, rudder_limit):
+    """Usable rudder, magnitude [rad], at dynamic pressure ``q`` [Pa]: the limit, or the pedal-force schedule.
+
+    ``rudder_q`` [Pa] and ``rudder_limit`` [rad] are the schedule (empty: the limit alone).
+    """
+    limit = params.rudder_limit
     n = rudder_q.shape[0]
     if n > 0:
         if q <= rudder_q[0]:
@@ -42,45 +47,39 @@ def full_rudder(q, p, rudder_q, rudder_limit):
     return limit
 
 
-@njit(cache=True)
-def rudder_command(reacted, q, p, rudder_q, rudder_limit):
-    """Rudder the pilot commands [rad] (eq. 21); ``reacted`` is t > t_es + t_pd."""
+@njit(cache=True, inline="always")
+def rudder_command(reacted, q, params, rudder_q, rudder_limit):
+    """Rudder the pilot commands [rad] (eq. 21); ``reacted`` is t > t_es + t_pd, ``q`` [Pa]."""
     if not reacted:
-        return p[P.DR0]
-    return p[P.RSIGN] * full_rudder(q, p, rudder_q, rudder_limit)
+        return params.rudder_trim
+    return params.rudder_sign * full_rudder(q, params, rudder_q, rudder_limit)
 
 
-@njit(cache=True)
-def aileron_command(reacted, qSb, L_other, p):
+@njit(cache=True, inline="always")
+def aileron_command(reacted, qSb, L_other, params):
     """Aileron the pilot commands [rad] (eq. 22): cancel the rolling moment ``L_other`` [N m].
 
     ``qSb`` is q S b [N m]; the command is clipped to the aileron limit.
     """
-    if not reacted or qSb <= 0.0 or p[P.CLDA] == 0.0:
+    if not reacted or qSb <= 0.0 or params.C_l_da == 0.0:
         return 0.0
-    da = -L_other / (qSb * p[P.CLDA])
-    return min(max(da, -p[P.DAMAX]), p[P.DAMAX])
+    da = -L_other / (qSb * params.C_l_da)
+    return min(max(da, -params.aileron_limit), params.aileron_limit)
 
 
-@njit(cache=True)
-def elevator_command(N_total, M_applied_0, M_de, p):
-    """Elevator the pilot commands [rad] (eq. 23): the light nose-wheel load ``P.NNLOAD`` x N_total.
+@njit(cache=True, inline="always")
+def elevator_command(wheel_load, M_applied_0, M_de, params):
+    """Elevator the pilot commands [rad] (eq. 23): the nose-wheel load ``nose_wheel_load`` x ``wheel_load``.
 
-    ``N_total`` is the load on the wheels [N], ``M_applied_0`` the pitching moment with the
-    elevator neutral [N m], ``M_de`` the pitching moment per radian of elevator [N m/rad].
-    """
-    return elevator_for_nose_load(p[P.NNLOAD] * N_total, N_total, M_applied_0, M_de, p)
-
-
-@njit(cache=True)
-def elevator_for_nose_load(N_n_target, N_total, M_applied_0, M_de, p):
-    """Elevator [rad] (eq. 23) that holds the nose-wheel load at ``N_n_target`` [N], clipped.
-
-    From the pitch balance of :func:`flighttest.ground.forces.gear_loads`:
-    M_app_0 + M_de delta_e = (x_m + h mu) N_total - (x_m + x_n) N_n.
+    ``wheel_load`` is the load on the wheels [N], ``M_applied_0`` the pitching moment with the
+    elevator neutral [N m], ``M_de`` the pitching moment per radian of elevator [N m/rad]. From the
+    pitch balance of :func:`flighttest.ground.forces.gear_loads`:
+    M_app_0 + M_de delta_e = (x_m + h mu) N_total - (x_m + x_n) N_n; clipped to the elevator limit.
     """
     if M_de == 0.0:
         return 0.0
-    needed = (p[P.XM] + p[P.H] * p[P.MU]) * N_total - (p[P.XM] + p[P.XN]) * N_n_target
+    N_n_target = params.nose_wheel_load * wheel_load
+    needed = ((params.main_gear_arm + params.cg_height * params.rolling_friction) * wheel_load
+              - (params.main_gear_arm + params.nose_gear_arm) * N_n_target)
     de = (needed - M_applied_0) / M_de
-    return min(max(de, -p[P.DEMAX]), p[P.DEMAX])
+    return min(max(de, -params.elevator_limit), params.elevator_limit)

@@ -26,7 +26,7 @@ from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
 from ..critical_engine import engines_to_evaluate
 from ..results import EngineFailureRun, VmcgResult
-from .parameters import GroundModel, P, build_model
+from .parameters import GroundModel, build_model
 from .simulate import DT, run_model
 
 if TYPE_CHECKING:
@@ -96,7 +96,7 @@ def search_model(
     def simulate(V: float) -> EngineFailureRun:
         # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
         # centerline has failed: stop it there, d_max is then a lower bound.
-        stop = 2.0 * limit + (model.p[P.YM] if conditions.deviation_at == "main_gear" else 0.0)
+        stop = 2.0 * limit + (model.params.main_gear_half_track if conditions.deviation_at == "main_gear" else 0.0)
         run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
                         stop_deviation=stop, keep_history=keep_histories)
         runs.append(run)
@@ -106,9 +106,9 @@ def search_model(
         return run.summary.outcome == "recovered"
 
     # Downward scan from just below V_R: not_parallel ... recovered ... first failure. The lowest
-    # speed keeps the ground speed at V_min or more in a headwind (ground speed = TAS + P.WX).
-    V_R = float(tas_to_cas(model.p[P.VR], model.atmosphere))
-    V_min = max(V_min, float(tas_to_cas(V_min - model.p[P.WX], model.atmosphere)))
+    # speed keeps the ground speed at V_min or more in a headwind (ground speed = TAS + wind_x).
+    V_R = float(tas_to_cas(model.params.rotation_speed_tas, model.atmosphere))
+    V_min = max(V_min, float(tas_to_cas(V_min - model.params.wind_x, model.atmosphere)))
     V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
     lowest_pass = lower_fail = None
     for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):

@@ -21,15 +21,15 @@ from ..conditions import GroundConditions
 from ..critical_engine import engine_for_single_case
 from ..results import EngineFailureRun, RunSummary, TimeHistory
 from .forces import airflow
-from .model import A, N_STATE, S, derivatives
-from .parameters import GroundModel, P, build_model
+from .model import N_STATE, Output, State, derivatives, n_outputs
+from .parameters import NO_ENGINE, GroundModel, GroundParameters, GroundTables, build_model
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
 __all__ = ["simulate_engine_failure", "run_model", "DT", "T_MAX"]
 
-#: Default integration step [s]; halving it changes V_MCG by < 0.01 m/s (tests/unit/test_ground_numerics.py).
+#: Default integration step [s]; halving it changes V_MCG by < 0.05 m/s (tests/unit/test_ground_invariants.py).
 DT = 0.02
 #: Longest run [s] after the cut.
 T_MAX = 60.0
@@ -38,125 +38,143 @@ _ENDED_BY = ("parallel", "liftoff", "time_limit", "deviation_stop")
 
 
 @njit(cache=True)
-def _rk4_step(t, h, s, reacted, p, ey, elt, ts, tk, rq, rl, k1, k2, k3, k4, tmp, aux1, aux, out):
-    # aux1 receives the outputs at (t, s), the start of the step.
-    derivatives(t, s, reacted, p, ey, elt, ts, tk, rq, rl, k1, aux1)
+def _rk4_step(t, dt, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new_state):
+    """One classical RK4 step of ``dt`` [s] from ``state`` at ``t`` into ``new_state``.
+
+    ``k1`` ... ``k4`` and ``tmp`` are work arrays; ``outputs_start`` receives the outputs at
+    (t, state), the start of the step, ``outputs`` those of the last stage.
+    """
+    derivatives(t, state, reacted, params, tables, k1, outputs_start)
     for j in range(N_STATE):
-        tmp[j] = s[j] + 0.5 * h * k1[j]
-    derivatives(t + 0.5 * h, tmp, reacted, p, ey, elt, ts, tk, rq, rl, k2, aux)
+        tmp[j] = state[j] + 0.5 * dt * k1[j]
+    derivatives(t + 0.5 * dt, tmp, reacted, params, tables, k2, outputs)
     for j in range(N_STATE):
-        tmp[j] = s[j] + 0.5 * h * k2[j]
-    derivatives(t + 0.5 * h, tmp, reacted, p, ey, elt, ts, tk, rq, rl, k3, aux)
+        tmp[j] = state[j] + 0.5 * dt * k2[j]
+    derivatives(t + 0.5 * dt, tmp, reacted, params, tables, k3, outputs)
     for j in range(N_STATE):
-        tmp[j] = s[j] + h * k3[j]
-    derivatives(t + h, tmp, reacted, p, ey, elt, ts, tk, rq, rl, k4, aux)
+        tmp[j] = state[j] + dt * k3[j]
+    derivatives(t + dt, tmp, reacted, params, tables, k4, outputs)
     for j in range(N_STATE):
-        out[j] = s[j] + h * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]) / 6.0
+        new_state[j] = state[j] + dt * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]) / 6.0
 
 
 @njit(cache=True)
-def _gear_y(s, side, p):
-    # Outermost main wheel (on the side of the failed engine) in runway axes.
-    return s[S.Y] - p[P.XM] * math.sin(s[S.PSI]) + side * p[P.YM] * math.cos(s[S.PSI])
+def _main_gear_y(state, side, params):
+    """Lateral position [m] of the outermost main wheel on the ``side`` (+1 right) of the failed engine."""
+    return (state[State.Y_E] - params.main_gear_arm * math.sin(state[State.PSI])
+            + side * params.main_gear_half_track * math.cos(state[State.PSI]))
 
 
 @njit(cache=True)
-def _steady_elevator(s, p, ey, elt, ts, tk, rq, rl, ds, aux):
-    """The elevator the pilot holds at state ``s`` before the cut (its command, settled) [rad]."""
-    s[S.DE] = 0.0
-    derivatives(0.0, s, False, p, ey, elt, ts, tk, rq, rl, ds, aux)
-    return ds[S.DE] * p[P.TE]
+def _steady_elevator(state, params, tables, d_state, outputs):
+    """The elevator the pilot holds at ``state`` before the cut (its command, settled) [rad]."""
+    state[State.DELTA_E] = 0.0
+    derivatives(0.0, state, False, params, tables, d_state, outputs)
+    return d_state[State.DELTA_E] * params.elevator_time_constant
 
 
 @njit(cache=True)
-def _record(hist_t, hist_s, hist_aux, n, t, s, aux):
+def _record(hist_t, hist_state, hist_outputs, n, t, state, outputs):
     """Store time, state and outputs as row ``n`` of the history; return the next row."""
     hist_t[n] = t
-    hist_s[n, :] = s
-    hist_aux[n, :] = aux
+    hist_state[n, :] = state
+    hist_outputs[n, :] = outputs
     return n + 1
 
 
 @njit(cache=True)
-def _integrate(V0, psi0, t_pd, h, t_max, stop_dev, p, ey, elt, ts, tk, rq, rl, record, hist_t, hist_s, hist_aux):
-    """Integrate one run. Returns (ended_by, d_max, t_dmax, x_dmax, d_gear, t_end, Va_end, n_rec)."""
-    n_aux = A.THRUST + ey.shape[0]
-    s = np.zeros(N_STATE)
-    s[S.V] = V0
-    s[S.PSI] = psi0
-    s[S.DR] = p[P.DR0]
+def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, params, tables, record, hist_t, hist_state, hist_outputs):
+    """Integrate one run from the cut at path speed ``V_k0`` [m/s] and heading ``psi0`` [rad].
+
+    ``t_pd`` [s] is the pilot's reaction, ``dt`` [s] the step, ``t_max`` [s] the time limit;
+    ``stop_deviation`` [m] stops the run once |y_e| exceeds it (0: never). With ``record`` each
+    step is stored in the ``hist_*`` arrays.
+
+    Returns
+    -------
+    tuple
+        (ended_by index into ``_ENDED_BY``, d_max [m], t at d_max [s], x_e at d_max [m],
+        main-gear d_max [m], t_end [s], airspeed at the end [m/s], rows recorded).
+    """
+    n_out = Output.THRUST + tables.engine_lateral.shape[0]
+    state = np.zeros(N_STATE)
+    state[State.V_K] = V_k0
+    state[State.PSI] = psi0
+    state[State.DELTA_R] = params.rudder_trim
     new = np.zeros(N_STATE)
     k1, k2, k3, k4, tmp = np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE)
-    aux, aux1 = np.zeros(n_aux), np.zeros(n_aux)
-    s[S.DE] = _steady_elevator(s, p, ey, elt, ts, tk, rq, rl, k1, aux)
-    fi = int(p[P.FAILED])
-    side = 0.0 if fi < 0 else math.copysign(1.0, ey[fi])
+    outputs, outputs_start = np.zeros(n_out), np.zeros(n_out)
+    state[State.DELTA_E] = _steady_elevator(state, params, tables, k1, outputs)
+    fi = params.failed_engine
+    side = 0.0 if fi < 0 else math.copysign(1.0, tables.engine_lateral[fi])
     # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
-    n1 = int(math.ceil(t_pd / h - 1e-9)) if t_pd > 0.0 else 0
-    h1 = t_pd / n1 if n1 > 0 else h
+    n1 = int(math.ceil(t_pd / dt - 1e-9)) if t_pd > 0.0 else 0
+    dt1 = t_pd / n1 if n1 > 0 else dt
     t = 0.0
     k = 0
     n_rec = 0
-    d_max, t_dmax, x_dmax, d_gear = 0.0, 0.0, 0.0, abs(_gear_y(s, side, p)) if side != 0.0 else 0.0
+    d_max, t_dmax, x_dmax = 0.0, 0.0, 0.0
+    d_gear = abs(_main_gear_y(state, side, params)) if side != 0.0 else 0.0
     ended = 2
     while True:
         reacted = k >= n1
-        step = h if reacted else h1
+        step = dt if reacted else dt1
         if t + step > t_max:
             step = t_max - t
         if step <= 1e-12:
             ended = 2
             break
-        _rk4_step(t, step, s, reacted, p, ey, elt, ts, tk, rq, rl, k1, k2, k3, k4, tmp, aux1, aux, new)
+        _rk4_step(t, step, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new)
         if record:
-            n_rec = _record(hist_t, hist_s, hist_aux, n_rec, t, s, aux1)
+            n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
         t_new = t + step
+        chi0, chi1 = state[State.CHI], new[State.CHI]
         # Event 1: path parallel to the centerline again (side * chi from > 0 to <= 0).
-        if side != 0.0 and side * s[S.CHI] > 0.0 and side * new[S.CHI] <= 0.0:
-            theta = s[S.CHI] / (s[S.CHI] - new[S.CHI])
-            # Cubic Hermite on y with dy/dt = V sin chi at both ends; linear on the rest.
-            dy0 = s[S.V] * math.sin(s[S.CHI]) * step
-            dy1 = new[S.V] * math.sin(new[S.CHI]) * step
+        if side != 0.0 and side * chi0 > 0.0 and side * chi1 <= 0.0:
+            theta = chi0 / (chi0 - chi1)
+            # Cubic Hermite on y_e with dy_e/dt = V_k sin chi at both ends; linear on the rest.
+            dy0 = state[State.V_K] * math.sin(chi0) * step
+            dy1 = new[State.V_K] * math.sin(chi1) * step
             th2, th3 = theta * theta, theta * theta * theta
-            y_ev = ((2 * th3 - 3 * th2 + 1) * s[S.Y] + (th3 - 2 * th2 + theta) * dy0
-                    + (-2 * th3 + 3 * th2) * new[S.Y] + (th3 - th2) * dy1)
+            y_ev = ((2 * th3 - 3 * th2 + 1) * state[State.Y_E] + (th3 - 2 * th2 + theta) * dy0
+                    + (-2 * th3 + 3 * th2) * new[State.Y_E] + (th3 - th2) * dy1)
             for j in range(N_STATE):
-                new[j] = s[j] + theta * (new[j] - s[j])
-            new[S.Y] = y_ev
+                new[j] = state[j] + theta * (new[j] - state[j])
+            new[State.Y_E] = y_ev
             t_new = t + theta * step
             ended = 0
         else:
             # Event 2: liftoff when the airspeed reaches V_R.
-            Va0 = airflow(s[S.V], s[S.CHI], s[S.PSI], p)[0]
-            Va1 = airflow(new[S.V], new[S.CHI], new[S.PSI], p)[0]
-            if Va1 >= p[P.VR]:
-                theta = (p[P.VR] - Va0) / (Va1 - Va0) if Va1 > Va0 else 1.0
+            Va0 = airflow(state[State.V_K], chi0, state[State.PSI], params)[0]
+            Va1 = airflow(new[State.V_K], chi1, new[State.PSI], params)[0]
+            if Va1 >= params.rotation_speed_tas:
+                theta = (params.rotation_speed_tas - Va0) / (Va1 - Va0) if Va1 > Va0 else 1.0
                 theta = min(max(theta, 0.0), 1.0)
                 for j in range(N_STATE):
-                    new[j] = s[j] + theta * (new[j] - s[j])
+                    new[j] = state[j] + theta * (new[j] - state[j])
                 t_new = t + theta * step
                 ended = 1
         for j in range(N_STATE):
-            s[j] = new[j]
+            state[j] = new[j]
         t = t_new
         k += 1
-        dev = abs(s[S.Y])
+        dev = abs(state[State.Y_E])
         if dev > d_max:
-            d_max, t_dmax, x_dmax = dev, t, s[S.X]
+            d_max, t_dmax, x_dmax = dev, t, state[State.X_E]
         if side != 0.0:
-            d_gear = max(d_gear, abs(_gear_y(s, side, p)))
+            d_gear = max(d_gear, abs(_main_gear_y(state, side, params)))
         if ended != 2:
             break
         if t >= t_max - 1e-12:
             ended = 2
             break
-        if stop_dev > 0.0 and dev > stop_dev:
+        if stop_deviation > 0.0 and dev > stop_deviation:
             ended = 3
             break
-    derivatives(t, s, k >= n1, p, ey, elt, ts, tk, rq, rl, k1, aux)
+    derivatives(t, state, k >= n1, params, tables, k1, outputs)
     if record:
-        n_rec = _record(hist_t, hist_s, hist_aux, n_rec, t, s, aux)
-    return ended, d_max, t_dmax, x_dmax, d_gear, t, aux[A.VA], n_rec
+        n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs)
+    return ended, d_max, t_dmax, x_dmax, d_gear, t, outputs[Output.V_A], n_rec
 
 
 def run_model(
@@ -192,24 +210,22 @@ def run_model(
     """
     atm = model.atmosphere
     tas = float(cas_to_tas(V_ef, atm))
-    p = model.p
+    params = model.params
     # The airplane runs along the centerline into the wind: ground speed = TAS - headwind.
-    V0 = tas + p[P.WX]
-    if V0 < 1.0:
-        raise ValueError(f"an engine failure at {V_ef:.2f} m/s CAS in this wind is a ground speed of {V0:.2f} m/s: "
+    V_k0 = tas + params.wind_x
+    if V_k0 < 1.0:
+        raise ValueError(f"an engine failure at {V_ef:.2f} m/s CAS in this wind is a ground speed of {V_k0:.2f} m/s: "
                          "the takeoff-run model needs the airplane rolling (>= 1 m/s)")
     psi0 = 0.0
-    if p[P.WY] != 0.0:
-        p, psi0 = _crosswind_trim(model, V0)
+    if params.wind_y != 0.0:
+        params, psi0 = _crosswind_trim(params, model.tables, V_k0)
     n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 4 if keep_history else 0
-    n_aux = A.THRUST + model.engine_y.shape[0]
     hist_t = np.zeros(n_max)
-    hist_s = np.zeros((n_max, N_STATE))
-    hist_aux = np.zeros((n_max, n_aux))
+    hist_state = np.zeros((n_max, N_STATE))
+    hist_outputs = np.zeros((n_max, n_outputs(len(model.engine_names))))
     ended, d_max, t_dmax, x_dmax, d_gear, t_end, Va_end, n = _integrate(
-        V0, psi0, model.t_pd, dt, t_max, stop_deviation, p, model.engine_y, model.engine_lt, model.tire_slip,
-        model.tire_K, model.rudder_q, model.rudder_limit, keep_history, hist_t, hist_s, hist_aux,
-    )
+        V_k0, psi0, model.t_pd, dt, t_max, stop_deviation, params, model.tables, keep_history, hist_t, hist_state,
+        hist_outputs)
     ended_by = _ENDED_BY[ended]
     if ended_by == "parallel":
         d = d_gear if deviation_at == "main_gear" else d_max
@@ -222,11 +238,11 @@ def run_model(
         V_ef=float(V_ef), outcome=outcome, d_max=float(d_max), t_d_max=float(t_dmax), x_d_max=float(x_dmax),
         d_max_main_gear=float(d_gear), t_end=float(t_end), V_end=float(tas_to_cas(Va_end, atm)), ended_by=ended_by,
     )
-    history = _history(model, hist_t[:n], hist_s[:n], hist_aux[:n]) if keep_history else None
+    history = _history(model, hist_t[:n], hist_state[:n], hist_outputs[:n]) if keep_history else None
     return EngineFailureRun(summary, history)
 
 
-def _crosswind_trim(model: GroundModel, V0: float) -> tuple[np.ndarray, float]:
+def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float) -> tuple[GroundParameters, float]:
     """Rudder and heading that hold the all-engines run straight on the centerline in a crosswind.
 
     Before the cut the path is the centerline (25.149(e)); in a crosswind the pilot holds some
@@ -236,21 +252,18 @@ def _crosswind_trim(model: GroundModel, V0: float) -> tuple[np.ndarray, float]:
 
     Returns
     -------
-    p, psi0
-        The parameter vector with the trim rudder ``P.DR0`` [rad], and the heading [rad].
+    params, psi0
+        The parameters with the trim rudder ``rudder_trim`` [rad], and the heading [rad].
     """
-    p = model.p.copy()
-    p[P.FAILED] = -1.0
-    ds, aux = np.zeros(N_STATE), np.zeros(A.THRUST + model.engine_y.shape[0])
-    args = (model.engine_y, model.engine_lt, model.tire_slip, model.tire_K, model.rudder_q, model.rudder_limit)
+    d_state, outputs = np.zeros(N_STATE), np.zeros(n_outputs(tables.engine_lateral.shape[0]))
 
     def residual(z):
-        p[P.DR0] = z[0]
-        s = np.zeros(N_STATE)
-        s[S.V], s[S.PSI], s[S.DR] = V0, z[1], z[0]
-        s[S.DE] = _steady_elevator(s, p, *args, ds, aux)
-        derivatives(0.0, s, False, p, *args, ds, aux)
-        return np.array([ds[S.CHI], ds[S.R]])
+        trimmed = params._replace(failed_engine=NO_ENGINE, rudder_trim=z[0])
+        state = np.zeros(N_STATE)
+        state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, z[1], z[0]
+        state[State.DELTA_E] = _steady_elevator(state, trimmed, tables, d_state, outputs)
+        derivatives(0.0, state, False, trimmed, tables, d_state, outputs)
+        return np.array([d_state[State.CHI], d_state[State.R]])
 
     z = np.zeros(2)
     for _ in range(20):
@@ -264,40 +277,39 @@ def _crosswind_trim(model: GroundModel, V0: float) -> tuple[np.ndarray, float]:
         z += step
         if np.max(np.abs(step)) < 1e-12:
             break
-    out = model.p.copy()
-    out[P.DR0] = z[0]
-    return out, float(z[1])
+    return params._replace(rudder_trim=float(z[0])), float(z[1])
 
 
-def _history(model: GroundModel, t, s, aux) -> TimeHistory:
-    p = model.p
-    fi = int(p[P.FAILED])
-    side = 0.0 if fi < 0 else float(np.sign(model.engine_y[fi]))
+def _history(model: GroundModel, t, state, outputs) -> TimeHistory:
+    params = model.params
+    fi = params.failed_engine
+    side = 0.0 if fi < 0 else float(np.sign(model.tables.engine_lateral[fi]))
     side = side or 1.0
     # one copy of each block (the integrator's buffers are longer than the run); fields are views of it
-    t, s, aux = t.copy(), s.copy(), aux.copy()
-    psi = s[:, S.PSI]
+    t, state, outputs = t.copy(), state.copy(), outputs.copy()
+    psi = state[:, State.PSI]
     return TimeHistory(
         t=t,
-        x=s[:, S.X],
-        y=s[:, S.Y],
-        y_main_gear=s[:, S.Y] - p[P.XM] * np.sin(psi) + side * p[P.YM] * np.cos(psi),
-        V=s[:, S.V],
-        V_cas=np.asarray(tas_to_cas(aux[:, A.VA], model.atmosphere)),
+        x=state[:, State.X_E],
+        y=state[:, State.Y_E],
+        y_main_gear=(state[:, State.Y_E] - params.main_gear_arm * np.sin(psi)
+                     + side * params.main_gear_half_track * np.cos(psi)),
+        V=state[:, State.V_K],
+        V_cas=np.asarray(tas_to_cas(outputs[:, Output.V_A], model.atmosphere)),
         psi=psi,
-        chi=s[:, S.CHI],
-        beta_k=s[:, S.CHI] - psi,
-        r=s[:, S.R],
-        delta_r=s[:, S.DR],
-        delta_a=s[:, S.DA],
-        delta_e=s[:, S.DE],
-        thrust=aux[:, A.THRUST:],
-        N_main_left=aux[:, A.NL],
-        N_main_right=aux[:, A.NR],
-        N_nose=aux[:, A.NN],
-        Fy_main_left=aux[:, A.FYL],
-        Fy_main_right=aux[:, A.FYR],
-        Fy_nose=aux[:, A.FYN],
+        chi=state[:, State.CHI],
+        beta_k=state[:, State.CHI] - psi,
+        r=state[:, State.R],
+        delta_r=state[:, State.DELTA_R],
+        delta_a=state[:, State.DELTA_A],
+        delta_e=state[:, State.DELTA_E],
+        thrust=outputs[:, Output.THRUST:],
+        N_main_left=outputs[:, Output.N_MAIN_LEFT],
+        N_main_right=outputs[:, Output.N_MAIN_RIGHT],
+        N_nose=outputs[:, Output.N_NOSE],
+        Fy_main_left=outputs[:, Output.FY_MAIN_LEFT],
+        Fy_main_right=outputs[:, Output.FY_MAIN_RIGHT],
+        Fy_nose=outputs[:, Output.FY_NOSE],
         engine_names=model.engine_names,
     )
 

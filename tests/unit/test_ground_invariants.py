@@ -10,8 +10,8 @@ import pytest
 from flighttest import GroundConditions, load_aircraft
 from flighttest.constants import G0
 from flighttest.ground import find_vmcg, simulate_engine_failure
-from flighttest.ground.model import A, N_STATE, S, derivatives
-from flighttest.ground.parameters import P, build_model
+from flighttest.ground.model import N_STATE, Output, State, derivatives, n_outputs
+from flighttest.ground.parameters import build_model
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
 
@@ -67,24 +67,22 @@ def test_initial_acceleration_matches_hand_calculation(aircraft, cond):
     # their available thrust at the instant of the cut (HUANG 2011 eq. 1, x row).
     V = 40.0
     model = build_model(aircraft, cond, "right_outboard")
-    p = model.p
     prop = aircraft.propulsion
     T = prop.available_thrust(V, 1.0)
-    q = 0.5 * p[P.RHO] * V**2
+    q = 0.5 * model.params.air_density * V**2
     S_ref = aircraft.geometry.wing_area
     ga = aircraft.aerodynamics.ground_run
     n, phi, mu = len(aircraft.engines), prop.installation_angle, aircraft.gear.rolling_friction
     hand = (n * T * math.cos(phi) - ga.C_D * q * S_ref - mu * (cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))) / cond.mass
 
     s = np.zeros(N_STATE)
-    s[S.V] = V
-    ds, aux = np.zeros(N_STATE), np.zeros(A.THRUST + n)
-    derivatives(0.0, s, False, p, model.engine_y, model.engine_lt, model.tire_slip, model.tire_K,
-                model.rudder_q, model.rudder_limit, ds, aux)
-    assert ds[S.V] == pytest.approx(hand, rel=1e-12)
-    assert ds[S.CHI] == 0.0 and abs(ds[S.R]) < 1e-15  # thrust moments cancel to rounding
+    s[State.V_K] = V
+    ds, aux = np.zeros(N_STATE), np.zeros(n_outputs(n))
+    derivatives(0.0, s, False, model.params, model.tables, ds, aux)
+    assert ds[State.V_K] == pytest.approx(hand, rel=1e-12)
+    assert ds[State.CHI] == 0.0 and abs(ds[State.R]) < 1e-15  # thrust moments cancel to rounding
     # Loads carry weight less lift and thrust lift, the nose wheel the pilot's light load.
-    assert aux[A.NL] + aux[A.NR] + aux[A.NN] == pytest.approx(cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
+    assert aux[Output.N_MAIN_LEFT] + aux[Output.N_MAIN_RIGHT] + aux[Output.N_NOSE] == pytest.approx(cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
 
 
 def test_vmcg_does_not_decrease_with_reaction_delay(aircraft):
