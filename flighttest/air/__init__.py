@@ -8,8 +8,13 @@
     result = vmca(ac, cond)                   # VmcaResult: branch, V_mca_tas [m/s], ...
     table = vmca_sweep(ac, masses, cond)      # pandas DataFrame, one row per mass
     m_x = crossover_mass(ac, cond)            # [kg] where rudder and aileron both reach their limits
+
+Modules: ``equations`` (eqs 1-3 and their solution), ``branches`` (rudder- and aileron-limited
+branches, the governing one), ``vmca`` (results of one weight, sweeps), ``crossover`` (the weight
+where the branches meet).
 """
 
-from .vmca import crossover_mass, vmca, vmca_sweep
+from .crossover import crossover_mass
+from .vmca import vmca, vmca_sweep
 
 __all__ = ["vmca", "vmca_sweep", "crossover_mass"]

@@ -211,7 +211,7 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         rudder_schedule_q=np.asarray(schedule.dynamic_pressure if schedule else [], dtype=float),
         rudder_schedule_limit=np.asarray(schedule.limit if schedule else [], dtype=float),
     )
-    model = GroundModel(params=params, tables=tables, engine_names=tuple(e.name for e in aircraft.engines), failed_engine=None,
-                        atmosphere=atm, t_pd=conditions.t_pd)
+    model = GroundModel(params=params, tables=tables, engine_names=tuple(e.name for e in aircraft.engines),
+                        failed_engine=None, atmosphere=atm, t_pd=conditions.t_pd)
     index = None if failed_engine is None else engine_index(aircraft.engines, failed_engine)
     return model.with_failed(failed_engine, index)

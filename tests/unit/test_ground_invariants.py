@@ -82,7 +82,8 @@ def test_initial_acceleration_matches_hand_calculation(aircraft, cond):
     assert ds[State.V_K] == pytest.approx(hand, rel=1e-12)
     assert ds[State.CHI] == 0.0 and abs(ds[State.R]) < 1e-15  # thrust moments cancel to rounding
     # Loads carry weight less lift and thrust lift, the nose wheel the pilot's light load.
-    assert aux[Output.N_MAIN_LEFT] + aux[Output.N_MAIN_RIGHT] + aux[Output.N_NOSE] == pytest.approx(cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
+    assert aux[Output.N_MAIN_LEFT] + aux[Output.N_MAIN_RIGHT] + aux[Output.N_NOSE] == pytest.approx(
+        cond.mass * G0 - ga.C_L * q * S_ref - n * T * math.sin(phi))
 
 
 def test_vmcg_does_not_decrease_with_reaction_delay(aircraft):

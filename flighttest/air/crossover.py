@@ -1,0 +1,72 @@
+"""The crossover weight of the V_MCA branches: rudder and aileron both at their limits (Cavanaugh 2004)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..conditions import AirConditions
+from ..constants import G0
+from .equations import balance_terms, iterate_speed, speed_of
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
+
+__all__ = ["crossover_mass"]
+
+
+def crossover_mass(aircraft: Aircraft, conditions: AirConditions) -> float | None:
+    """Mass [kg] at which rudder and aileron both reach their limits (the branches meet).
+
+    With both surfaces at their limits eqs 1-3 are solved in closed form, one equation at a
+    time: the rolling moment (eq 3) gives beta, the yawing moment (eq 2) gives T/V^2 and so V,
+    the side force (eq 1) gives W. This is the root of the linear equation "free surface(W) =
+    limit" (the free surface of a branch is a ratio of functions linear in W), found exactly, not
+    on a grid. When thrust or the rudder limit depend on speed, V is iterated to a fixed point.
+
+    Parameters
+    ----------
+    aircraft : flighttest.aircraft.Aircraft
+        The airplane; needs ``aerodynamics.air``.
+    conditions : flighttest.conditions.AirConditions
+        As for :func:`vmca`; ``conditions.mass`` is ignored.
+
+    Returns
+    -------
+    float or None
+        The crossover mass [kg]; ``None`` when the branches do not meet at a positive weight and
+        a real speed (for example with zero bank, where V_MCA does not depend on weight).
+    """
+    bal = balance_terms(aircraft, conditions)
+    Yb, Yda, Ydr = bal.Y
+    nb, nda, ndr = bal.n
+    lb, lda, ldr = bal.l
+    da = -bal.rudder_sign * bal.aileron_limit
+
+    def surfaces(V):
+        dr = bal.rudder_sign * bal.rudder_limit(0.5 * bal.rho * V**2)
+        # Cavanaugh 2004, eq. 3: C_l_beta beta + C_l_da da + C_l_dr dr = 0
+        beta = -(lda * da + ldr * dr) / lb
+        return dr, beta
+
+    def step(V):
+        dr, beta = surfaces(V)
+        # Cavanaugh 2004, eq. 2: 2 l / (rho S b) T u = -(C_n_beta beta + C_n_da da + C_n_dr dr
+        # + C_D,eng l / b)
+        Tu = -(nb * beta + nda * da + ndr * dr + bal.C_D_eng * bal.arm / bal.b) * bal.rho * bal.S * bal.b / (
+            2.0 * bal.arm
+        )
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return speed_of(Tu / bal.thrust(V))
+
+    V, converged = iterate_speed(step, 1, bal.speed_dependent)
+    if not (converged[0] and np.isfinite(V[0])):
+        return None
+    dr, beta = surfaces(V)
+    # Cavanaugh 2004, eq. 1: 2 W sin(phi) / (rho S) u = -(C_Y_beta beta + C_Y_da da + C_Y_dr dr)
+    side = -(Yb * beta + Yda * da + Ydr * dr)
+    if bal.sin_phi == 0.0:
+        return None
+    W = float((side * bal.rho * bal.S * V**2 / (2.0 * bal.sin_phi))[0])
+    return W / G0 if np.isfinite(W) and W > 0.0 else None

@@ -1,0 +1,217 @@
+"""The balance equations of Cavanaugh's VMCAv1 (air minimum control speed V_MCA) and their solution.
+
+Source: M. A. Cavanaugh, *VMCAv1.m User's Manual*, Virginia Tech, 2004 ("Cavanaugh 2004"), eqs 1-3
+and the program listing of its Appendix A (lines 39-164).
+
+With one engine failed, the airplane flies straight at constant heading with a bank angle phi
+toward the live engine. Side force, yawing moment and rolling moment balance (eqs 1-3)::
+
+    C_Y_beta beta + C_Y_da da + C_Y_dr dr + 2 W sin(phi) / (rho S) u            = 0   (1)
+    C_n_beta beta + C_n_da da + C_n_dr dr + 2 T l / (rho S b) u + C_D,eng l / b = 0   (2)
+    C_l_beta beta + C_l_da da + C_l_dr dr                                         = 0   (3)
+
+with u = 1/V^2 (V true airspeed). With one control surface at its limit the system is linear in
+the three unknowns beta, the other (free) surface and u. Two branches:
+
+- ``rudder_limited``: rudder at its limit, aileron free (light weights);
+- ``aileron_limited``: aileron at its limit, rudder free (heavy weights, where the sideslip the
+  bank produces needs more aileron than there is).
+
+The governing V_MCA at a weight is the lowest speed of a branch whose free surface stays within
+its limit. Both surfaces are deflected against the failure, as in the listing: for a right-engine
+failure rudder positive (trailing edge left), aileron negative (roll left), bank negative (left
+wing down, toward the live engine); a left-engine failure is the mirror image.
+
+Sign conventions are those of :mod:`flighttest.aircraft`: beta positive nose left (velocity to the
+right of the nose), rudder positive trailing edge left, aileron positive rolling right, bank
+positive right wing down, lateral positions positive right. The thrust arm ``l`` is the signed
+lateral position of the failed engine: the live engine mirroring it (thrust T at ``-l``) and the
+windmilling drag of the failed one (at ``l``) both yaw the nose toward the failed engine,
+``N = T l + D l`` (eq 2). The layout is assumed symmetric (the mirror engine exists).
+
+Units: SI throughout, derivatives per radian (the aircraft file converts "1/deg" exactly with
+pi/180). The listing uses 57.3 deg/rad for the bank angle, 1.15 mph/kt (exact: 1.150779) and
+rho = 0.002377 slug/ft^3; its knots are therefore 0.068 % high and its bank sine 0.007 % low,
+which is why this package differs from it by about 0.07 % (see the validation test).
+
+Here: the weight-independent terms of eqs 1-3 for one failed engine (:func:`balance_terms`), the
+system solved for one branch by Cramer's rule (:func:`solve`), and the fixed-point iteration on
+the speed where thrust or the rudder limit depend on it (:func:`iterate_speed`). The branches
+are in :mod:`flighttest.air.branches`, the results in :mod:`flighttest.air.vmca`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Callable
+
+import numpy as np
+
+from ..atmosphere import Atmosphere, isa
+from ..conditions import AirConditions
+from ..constants import RHO0_ISA
+from ..critical_engine import engine_for_single_case
+
+if TYPE_CHECKING:
+    from ..aircraft import Aircraft
+
+__all__ = ["RUDDER_LIMITED", "AILERON_LIMITED", "Balance", "balance_terms", "solve", "fixed_deflection", "speed_of",
+           "iterate_speed"]
+
+RUDDER_LIMITED = "rudder_limited"  #: branch with the rudder at its limit, the aileron free
+AILERON_LIMITED = "aileron_limited"  #: branch with the aileron at its limit, the rudder free
+
+#: Convergence of the speed iteration when thrust or the rudder limit depend on speed [-].
+_SPEED_RTOL = 1e-13
+_MAX_ITERATIONS = 100
+
+
+@dataclass(frozen=True)
+class Balance:
+    """Everything of eqs 1-3 that does not depend on weight, in SI, for one failed engine."""
+
+    failed_engine: str
+    rho: float  #: air density [kg/m^3]
+    atmosphere: Atmosphere
+    S: float  #: wing area [m^2]
+    b: float  #: span [m]
+    arm: float  #: signed lateral position of the failed engine, right positive [m]
+    sin_phi: float  #: sine of the bank angle, right wing down positive [-]
+    C_D_eng: float  #: windmilling drag coefficient of the failed engine [-]
+    C_L_max: float  #: [-]
+    Y: tuple[float, float, float]  #: C_Y per (beta, aileron, rudder) [1/rad]
+    n: tuple[float, float, float]  #: C_n per (beta, aileron, rudder) [1/rad]
+    l: tuple[float, float, float]  #: C_l per (beta, aileron, rudder) [1/rad]
+    rudder_sign: float  #: +1 when the rudder counters the failure with positive deflection
+    aileron_limit: float  #: magnitude [rad]
+    rudder_limit: Callable  #: magnitude [rad] against dynamic pressure [Pa]
+    thrust: Callable  #: asymmetric thrust [N] against true airspeed [m/s]
+    speed_dependent: bool  #: thrust or rudder limit change with speed (iterate)
+
+
+def balance_terms(aircraft: Aircraft, conditions: AirConditions) -> Balance:
+    missing = aircraft.missing_for("vmca")
+    if missing:
+        raise ValueError(f"aircraft {aircraft.name!r} lacks {', '.join(missing)} for V_MCA")
+    if not 0.0 <= conditions.bank < np.pi / 2:
+        raise ValueError(f"bank must be a magnitude in [0, 90) deg toward the live engine, found {conditions.bank} rad")
+    if conditions.thrust is not None and not conditions.thrust >= 0.0:
+        raise ValueError(f"asymmetric thrust must be >= 0 N, found {conditions.thrust}")
+    try:
+        index = engine_for_single_case(aircraft.engines, conditions.failed_engine)
+    except KeyError as exc:
+        raise ValueError(str(exc).strip("'\"")) from None
+    arm = aircraft.engines[index].lateral
+    if arm == 0.0:
+        raise ValueError(f"engine {aircraft.engines[index].name!r} is on the plane of symmetry: no asymmetric thrust")
+    side = np.sign(arm)  # +1 right engine failed
+    air = aircraft.aerodynamics.air
+    prop = aircraft.propulsion
+    atm = isa(conditions.altitude, conditions.delta_isa)
+    sigma = atm.density / RHO0_ISA
+    S = aircraft.geometry.wing_area
+    controls = aircraft.controls
+    if conditions.thrust is None:
+        def thrust(V):
+            return prop.available_thrust(V, sigma)
+        thrust_varies = prop.speed_lapse != 0.0 or prop.speed_lapse_2 != 0.0
+    else:
+        def thrust(V):
+            return np.full_like(V, conditions.thrust, dtype=float)
+        thrust_varies = False
+    return Balance(
+        failed_engine=aircraft.engines[index].name,
+        rho=atm.density,
+        atmosphere=atm,
+        S=S,
+        b=aircraft.geometry.span,
+        arm=arm,
+        sin_phi=float(np.sin(-side * conditions.bank)),  # bank toward the live engine
+        C_D_eng=prop.windmill_coefficient(S),  # Cavanaugh 2004, eq. 6; VMCAv1.m line 40
+        C_L_max=air.C_L_max,
+        Y=(air.C_Y_beta, air.C_Y_da, air.C_Y_dr),
+        n=(air.C_n_beta, air.C_n_da, air.C_n_dr),
+        l=(air.C_l_beta, air.C_l_da, air.C_l_dr),
+        rudder_sign=float(side),
+        aileron_limit=controls.aileron_limit,
+        rudder_limit=controls.rudder_limit_at,
+        thrust=thrust,
+        speed_dependent=thrust_varies or controls.rudder_schedule is not None,
+    )
+
+
+def solve(bal: Balance, W, T, fixed, branch: str):
+    """Solve eqs 1-3 for (beta, free surface, u = 1/V^2) by Cramer's rule, vectorised.
+
+    Parameters
+    ----------
+    bal : Balance
+        The weight-independent terms.
+    W : numpy.ndarray
+        Weight [N].
+    T : numpy.ndarray
+        Asymmetric thrust [N].
+    fixed : numpy.ndarray
+        Deflection of the surface held at its limit, signed [rad].
+    branch : str
+        ``rudder_limited`` (rudder fixed, aileron free) or ``aileron_limited``.
+
+    Returns
+    -------
+    beta, free, u : numpy.ndarray
+        Sideslip [rad], free surface [rad] and 1/V^2 [s^2/m^2]; not finite where the system is
+        singular.
+    """
+    # columns (beta, free surface, u); the fixed surface goes to the right-hand side
+    free, fix = (1, 2) if branch == RUDDER_LIMITED else (2, 1)
+    Yb, Ys, Yf = bal.Y[0], bal.Y[free], bal.Y[fix]
+    nb, ns, nf = bal.n[0], bal.n[free], bal.n[fix]
+    lb, ls, lf = bal.l[0], bal.l[free], bal.l[fix]
+    # Cavanaugh 2004, eq. 1; VMCAv1.m lines 48-51, 65: weight term 2 W sin(phi) / (rho S)
+    w = 2.0 * W * bal.sin_phi / (bal.rho * bal.S)
+    r1 = -Yf * fixed
+    # Cavanaugh 2004, eq. 2; VMCAv1.m lines 52-55, 66: thrust term 2 T l / (rho S b), windmilling
+    # drag C_D,eng l / b (the listing carries it as a fourth unknown fixed at 1, lines 41-44, 68)
+    t = 2.0 * T * bal.arm / (bal.rho * bal.S * bal.b)
+    r2 = -nf * fixed - bal.C_D_eng * bal.arm / bal.b
+    # Cavanaugh 2004, eq. 3; VMCAv1.m lines 56-59, 67
+    r3 = -lf * fixed
+    # Cramer's rule (VMCAv1.m line 73, "Kramer's rule"), expanded along the u column, the only
+    # one that depends on weight and thrust
+    with np.errstate(divide="ignore", invalid="ignore"):
+        det = w * (nb * ls - ns * lb) - t * (Yb * ls - Ys * lb)
+        det_beta = w * (r2 * ls - ns * r3) - t * (r1 * ls - Ys * r3)
+        det_free = w * (nb * r3 - r2 * lb) - t * (Yb * r3 - r1 * lb)
+        det_u = Yb * (ns * r3 - r2 * ls) - Ys * (nb * r3 - r2 * lb) + r1 * (nb * ls - ns * lb)
+        return det_beta / det, det_free / det, det_u / det
+
+
+def fixed_deflection(bal: Balance, branch: str, V):
+    """Signed deflection [rad] of the surface held at its limit at true airspeed ``V`` [m/s]."""
+    if branch == RUDDER_LIMITED:
+        return bal.rudder_sign * bal.rudder_limit(0.5 * bal.rho * V**2)
+    return -bal.rudder_sign * bal.aileron_limit
+
+
+def speed_of(u):
+    """True airspeed [m/s] from u = 1/V^2, NaN (internal only) where no real speed exists."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.isfinite(u) & (u > 0.0), 1.0 / np.sqrt(np.where(u > 0.0, u, 1.0)), np.nan)
+
+
+def iterate_speed(step, n: int, iterate: bool):
+    """Fixed point V = step(V) from V = 0, elementwise; returns (V, converged).
+
+    Thrust and a scheduled rudder limit depend on speed; the balance gives the speed. With neither
+    depending on speed one step is exact.
+    """
+    V = step(np.zeros(n))
+    if not iterate:
+        return V, np.ones(n, dtype=bool)
+    for _ in range(_MAX_ITERATIONS):
+        V_next = step(np.nan_to_num(V))
+        done = (np.abs(V_next - V) <= _SPEED_RTOL * np.abs(V_next)) | ~np.isfinite(V_next)
+        V = V_next
+        if done.all():
+            return V, np.ones(n, dtype=bool)
+    return V, done
