@@ -28,6 +28,9 @@ def airflow(V_k, chi, psi, params):
 
     HUANG 2011 eqs 5-6: V_ab = L_bk [V_k 0 0]^T - L_bg w_g, V_a = |V_ab|, beta = asin(v / V_a).
     The ground is level, so only the yaw rotation (heading psi) relates ground and body axes.
+    ``V_k`` path speed [m/s]; ``chi`` track and ``psi`` heading from the runway direction, right /
+    nose right positive [rad]; the wind is ``params.wind_x``, ``params.wind_y``. beta is positive
+    with the air coming from the right of the nose.
     """
     ax = V_k * math.cos(chi) - params.wind_x
     ay = V_k * math.sin(chi) - params.wind_y
@@ -43,9 +46,11 @@ def airflow(V_k, chi, psi, params):
 def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
     """Dynamic pressure q [Pa], drag D, side force C, lift [N], and the moments L_A, N_A [N m].
 
-    HUANG 2011 eqs 2 and 4: coefficients linear in sideslip, rudder, aileron and yaw rate
-    r b / (2 V_a). The pitching moment is left to the gear balance (:func:`gear_loads`) since the
-    elevator closes it.
+    HUANG 2011 eqs 2 and 4: coefficients linear in sideslip ``beta``, rudder ``delta_r`` (trailing
+    edge left positive), aileron ``delta_a`` (rolling right positive) [rad] and yaw rate ``r``
+    (nose right positive) [rad/s] as r b / (2 V_a), at airspeed ``V_a`` [m/s]. D acts against the
+    airflow, C along body y (right positive), the lift up; L_A rolls right, N_A yaws nose right.
+    The pitching moment is left to the gear balance (:func:`gear_loads`), which the elevator closes.
     """
     q = 0.5 * params.air_density * V_a * V_a
     qS = q * params.wing_area
@@ -60,7 +65,8 @@ def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
 def engine_thrust(i, t, V_a, q, params):
     """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
 
-    Available thrust T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2). The failed engine follows the
+    ``V_a`` airspeed [m/s], ``q`` dynamic pressure [Pa]. Available thrust
+    T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2), not below zero. The failed engine follows the
     first-order lag of HUANG 2011 eq. 25 from T_i0 toward its windmilling drag -C_D,wm q S:
     T = -D_wm + (T_i0 + D_wm) exp(-t / T_p).
     """
@@ -98,7 +104,8 @@ def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust
 def tire_side_force_ratio(slip, tire_slip, tire_K):
     """F_y / N [-] of a wheel at slip angle ``slip`` [rad]: -K(|slip|) slip, saturated past the table.
 
-    HUANG 2011 eqs 15-17 (F_y = -K beta N) with K(beta) tabulated (Fig. 2).
+    HUANG 2011 eqs 15-17 (F_y = -K beta N) with K(beta) tabulated (Fig. 2): ``tire_slip`` [rad],
+    ascending from 0, and ``tire_K`` [1/rad]. The force opposes the slip.
     """
     a = abs(slip)
     n = tire_slip.shape[0]

@@ -69,7 +69,7 @@ class GroundParameters(NamedTuple):
     speed_lapse_2: float  #: k_2 [s^2/m^2]
     thrust_angle: float  #: phi_T, thrust line nose up [rad] (eq. 7)
     spool_down_time_constant: float  #: T_p of eq. 25 [s]
-    windmill_drag_coefficient: float  #: C_D,wm of the failed engine on wing area [-]
+    windmill_drag_coefficient: float  #: C_D,eng, windmilling drag of the failed engine on wing area [-]
     rudder_time_constant: float  #: T_r [s] (Fig. 3)
     aileron_time_constant: float  #: [s]
     elevator_time_constant: float  #: [s]
