@@ -3,9 +3,11 @@
 Ours: :func:`flighttest.ground.search.search_model` (compiled fixed-step RK4, events inside the
 step). Baseline, same process, same model and the same engine-failure speeds as the search tried:
 scipy ``solve_ivp`` (RK45, rtol 1e-6) on a straightforward right-hand side — the model's
-equations as plain Python (``derivatives.py_func``; its force functions stay compiled, so the
-baseline is if anything flattered), with the path-parallel and liftoff events as solve_ivp
-events. Prints medians; the last line is::
+equations as plain Python (``derivatives.py_func``), with the path-parallel and liftoff events as
+solve_ivp events. Its force and pilot functions stay compiled, called through numba's dispatcher
+(about 4 us a call with the named-tuple parameters, 0.3 us with the flat parameter array of
+before), so compare ``vmcg_search_ms`` across versions rather than the ratio. Prints medians; the
+last line is::
 
     vmcg_search_ms=<median> baseline_ms=<median> ratio=<baseline/ours>
 
