@@ -10,8 +10,8 @@ The rule, for ``failed_engine="critical"``:
 
 - With identical engines the outermost engine of a side gives the largest thrust moment, so the
   critical engine is one of the outermost engines, one per side (:func:`outboard_engines`).
-- The V_MCG search and the balance method evaluate those candidates and keep the most adverse
-  result (:func:`engines_to_evaluate`). With mirror-symmetric engines and no crosswind component
+- The V_MCG search and the balance method evaluate those candidates (:func:`engines_to_evaluate`)
+  and keep the most adverse result (:func:`most_adverse`). With mirror-symmetric engines and no crosswind component
   the two failures are mirror images with the same V_MCG, so only the right one is evaluated, as
   in HUANG 2011 (tests/unit/test_ground_invariants.py). A crosswind or an asymmetric layout
   decides between the two.
@@ -26,19 +26,21 @@ A named engine fails as named. The engines are plain data: any sequence of objec
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Protocol
+from collections.abc import Callable, Sequence
+from typing import Protocol, TypeVar
 
 import numpy as np
 
 __all__ = ["CRITICAL", "engine_index", "outboard_engines", "mirror_symmetric", "engines_to_evaluate",
-           "engine_for_single_case"]
+           "most_adverse", "engine_for_single_case"]
 
 #: The ``failed_engine`` value that asks for the critical engine.
 CRITICAL = "critical"
 
 #: Crosswind component below which the wind counts as calm for the choice [m/s].
 _CALM = 1e-9
+
+R = TypeVar("R")
 
 
 class EngineLike(Protocol):
@@ -98,6 +100,33 @@ def engines_to_evaluate(engines: Sequence[EngineLike], failed_engine: str, cross
     if len(outboard) == 2 and abs(crosswind) < _CALM and mirror_symmetric(engines):
         return outboard[1:]
     return outboard
+
+
+def most_adverse(results: Sequence[R], speed: Callable[[R], float | None],
+                 closeness: Callable[[R], float] | None = None) -> R:
+    """The result that governs among the failures of :func:`engines_to_evaluate`.
+
+    Parameters
+    ----------
+    results : sequence
+        One result per engine evaluated, in the order of :func:`engines_to_evaluate`.
+    speed : callable
+        The minimum control speed of a result [m/s], ``None`` where there is none (control not
+        demonstrable, no balance).
+    closeness : callable, optional
+        For results without a speed: how close the failure comes to demonstrating control (the
+        V_MCG search gives its best d_max [m]).
+
+    Returns
+    -------
+    object
+        A result without a speed when there is one: the one of smallest ``closeness`` (the first
+        without it); otherwise the one of highest speed.
+    """
+    failed = [r for r in results if speed(r) is None]
+    if failed:
+        return min(failed, key=closeness) if closeness else failed[0]
+    return max(results, key=speed)
 
 
 def engine_for_single_case(engines: Sequence[EngineLike], failed_engine: str) -> int:

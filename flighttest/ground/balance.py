@@ -25,7 +25,7 @@ import numpy as np
 
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
-from ..critical_engine import engines_to_evaluate
+from ..critical_engine import engines_to_evaluate, most_adverse
 from ..results import BalanceResult
 from .forces import forces_and_moments, thrust_loads
 from .parameters import GroundModel, GroundParameters, build_model
@@ -128,10 +128,7 @@ def balance_vmcg(
         raise ValueError(f"unknown balance method {method!r}; use one of {_METHODS}")
     results = [_balance_one(build_model(aircraft, conditions, aircraft.engines[i].name), method, V_max)
                for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)]
-    ok = [r for r in results if r.status == "ok"]
-    if len(ok) < len(results):
-        return next(r for r in results if r.status != "ok")
-    return max(ok, key=lambda r: r.V_mcg)
+    return most_adverse(results, lambda r: r.V_mcg)
 
 
 def _balance_one(model: GroundModel, method: str, V_max: float) -> BalanceResult:

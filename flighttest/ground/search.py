@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
-from ..critical_engine import engines_to_evaluate
+from ..critical_engine import engines_to_evaluate, most_adverse
 from ..results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, build_model
 from .simulate import DT, run_model
@@ -53,7 +53,8 @@ def find_vmcg(
     conditions : GroundConditions
         The test point; ``deviation_limit`` [m] and ``deviation_at`` set the criterion;
         ``failed_engine="critical"`` searches the engines of :func:`flighttest.critical_engine.engines_to_evaluate`
-        and returns the higher V_MCG (a side that cannot demonstrate control at all wins).
+        and returns the higher V_MCG (a side that cannot demonstrate control at all wins:
+        :func:`flighttest.critical_engine.most_adverse`).
     tolerance : float
         Width of the final bracket on V_MCG [m/s] (HUANG 2011: delta_VMCG = 0.1 m/s).
     scan_step : float
@@ -73,10 +74,7 @@ def find_vmcg(
                      scan_step=scan_step, keep_histories=keep_histories, dt=dt)
         for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)
     ]
-    failing = [r for r in results if r.status == "not_demonstrable"]
-    if failing:
-        return min(failing, key=lambda r: r.best_d_max)
-    return max(results, key=lambda r: r.V_mcg)
+    return most_adverse(results, lambda r: r.V_mcg, closeness=lambda r: r.best_d_max)
 
 
 def search_model(

@@ -9,6 +9,7 @@ from flighttest.critical_engine import (
     engine_index,
     engines_to_evaluate,
     mirror_symmetric,
+    most_adverse,
     outboard_engines,
 )
 
@@ -47,3 +48,18 @@ def test_a_crosswind_or_an_asymmetric_layout_evaluates_both_outboard_engines():
     asymmetric = [FOUR[0]._replace(height=2.5), *FOUR[1:]]
     assert not mirror_symmetric(asymmetric)
     assert engines_to_evaluate(asymmetric, "critical") == [0, 3]
+
+
+def test_the_most_adverse_result_governs():
+    class Result(NamedTuple):
+        V: float | None
+        best_d_max: float = 0.0
+
+    def speed(r):
+        return r.V
+
+    assert most_adverse([Result(40.0), Result(42.0)], speed) == Result(42.0)
+    assert most_adverse([Result(40.0), Result(None, 12.0)], speed) == Result(None, 12.0)
+    failed = [Result(None, 12.0), Result(None, 10.0)]
+    assert most_adverse(failed, speed) == failed[0]
+    assert most_adverse(failed, speed, closeness=lambda r: r.best_d_max) == failed[1]
