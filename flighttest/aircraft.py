@@ -325,33 +325,6 @@ class Aircraft(_Model):
             raise ValueError(f"unknown point kind {kind!r}")
         return missing
 
-    def engine(self, name: str) -> int:
-        """Index of the engine called ``name``."""
-        for i, e in enumerate(self.engines):
-            if e.name == name:
-                return i
-        raise KeyError(f"no engine {name!r}; the aircraft has {[e.name for e in self.engines]}")
-
-    def engines_mirror_symmetric(self) -> bool:
-        """Whether every engine has a mirror image (same station and height, opposite lateral)."""
-        spots = {(e.station, e.lateral, e.height) for e in self.engines}
-        return all((e.station, -e.lateral, e.height) in spots for e in self.engines)
-
-    def outboard_engines(self) -> list[int]:
-        """Indices of the outermost engine on each side (left first).
-
-        With identical engines the outermost engine on a side gives the largest thrust moment, so
-        the critical engine is one of these two.
-        """
-        lat = np.array([e.lateral for e in self.engines])
-        left, right = np.where(lat < 0)[0], np.where(lat > 0)[0]
-        out = []
-        if left.size:
-            out.append(int(left[np.argmin(lat[left])]))
-        if right.size:
-            out.append(int(right[np.argmax(lat[right])]))
-        return out
-
 
 def load_aircraft(path: str | Path) -> Aircraft:
     """Load and validate an aircraft file.

@@ -23,3 +23,5 @@ A0_ISA = (GAMMA_AIR * R_AIR * T0_ISA) ** 0.5
 PEDAL_FORCE_LIMIT = 667.0
 #: Lateral deviation limit of CS/FAR 25.149(e) [m] (30 ft = 9.144 m; the paper and CS-25 use 9 m).
 DEVIATION_LIMIT = 9.0
+#: Largest V_MC allowed by CS/FAR 25.149(c), as a multiple of the reference stall speed V_SR [-].
+VMC_TO_VSR_LIMIT = 1.13

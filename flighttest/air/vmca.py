@@ -14,7 +14,7 @@ import numpy as np
 
 from ..atmosphere import tas_to_cas, tas_to_eas
 from ..conditions import AirConditions
-from ..constants import G0
+from ..constants import G0, VMC_TO_VSR_LIMIT
 from ..results import VmcaResult
 from ..units import KNOT, POUND
 from .branches import solve_weights
@@ -85,7 +85,7 @@ def vmca(aircraft: Aircraft, conditions: AirConditions) -> VmcaResult:
         delta_r=float(sol.delta_r[0]),
         delta_a=float(sol.delta_a[0]),
         ratio_to_stall=V / V_stall,
-        meets_113_vsr=bool(V_cas <= 1.13 * V_stall_cas),  # 14 CFR / CS 25.149(c)
+        meets_113_vsr=bool(V_cas <= VMC_TO_VSR_LIMIT * V_stall_cas),  # 14 CFR / CS 25.149(c)
         thrust=float(sol.T[0]),
         **common,
     )
@@ -150,7 +150,7 @@ def vmca_sweep(aircraft: Aircraft, masses, conditions: AirConditions):
             "vstall_cas_mps": Vs_cas,
             "ratio_to_stall": nullable(V / sol.V_stall),
             # 14 CFR / CS 25.149(c): V_MC <= 1.13 V_SR, calibrated airspeeds
-            "meets_113_vsr": pd.arrays.BooleanArray(V_cas <= 1.13 * Vs_cas, mask),
+            "meets_113_vsr": pd.arrays.BooleanArray(V_cas <= VMC_TO_VSR_LIMIT * Vs_cas, mask),
             "status": pd.Categorical.from_codes(mask.astype(np.int8), ["ok", "no_solution"]),
             "reason": pd.Categorical.from_codes(reason_codes, reasons),
         }

@@ -16,16 +16,14 @@ from collections import Counter
 from pathlib import Path
 
 from .. import __version__
-from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT
+from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT, VMC_TO_VSR_LIMIT
 from ..store import read_run
 from ..units import FOOT, KNOT, POUND
 from . import provenance, vmca, vmcg
 from .conditions import condition_columns, conditions_section, in_unit
 
-__all__ = ["build_context", "VSR_FACTOR"]
+__all__ = ["build_context"]
 
-#: 25.149(c): V_MC may not exceed this multiple of the reference stall speed V_SR.
-VSR_FACTOR = 1.13
 _DEFAULT_BANK_DEG = 5.0  # 25.149(b): at most 5 deg toward the live engines
 
 
@@ -41,7 +39,7 @@ def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dic
         "pedal_force_N": PEDAL_FORCE_LIMIT,
         "pedal_force_lbf": PEDAL_FORCE_LIMIT / (POUND * G0),  # 1 lbf = 1 lb x standard gravity
         "banks_deg": banks or [_DEFAULT_BANK_DEG],
-        "vsr_factor": VSR_FACTOR,
+        "vsr_factor": VMC_TO_VSR_LIMIT,
         "vef_min_kt": in_unit(vef_min, KNOT),
         "vef_min_mps": vef_min,
     }

@@ -12,6 +12,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator, StrMethodFormatter
 
+from ..constants import VMC_TO_VSR_LIMIT
 from ..units import POUND
 from .figures import figure_style
 
@@ -63,7 +64,7 @@ def plot_vmca_weight(sweep, ax=None, *, weight_unit: str = "lb", crossover_mass:
             ax.plot(weight[on], table["vmca_kt"].to_numpy(dtype=float, na_value=np.nan)[on],
                     linestyle="-", markersize=3, **style)
     ax.plot(weight, v_stall, color="#5d6d7e", linestyle="-", label="V_S (C_L_max)")
-    ax.plot(weight, 1.13 * v_stall, color="#c0392b", linestyle="--", label="1.13 V_SR, 25.149(c)")
+    ax.plot(weight, VMC_TO_VSR_LIMIT * v_stall, color="#c0392b", linestyle="--", label="1.13 V_SR, 25.149(c)")
     if crossover_mass is not None:
         x = crossover_mass / POUND if weight_unit == "lb" else crossover_mass
         ax.axvline(x, color="#7f8c8d", linestyle=":", linewidth=1.0, label="branches meet")

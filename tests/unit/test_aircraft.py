@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 
 from flighttest import InputError, load_aircraft
+from flighttest.critical_engine import outboard_engines
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
 
@@ -23,7 +24,7 @@ def test_example_aircraft_loads_in_si():
     assert ac.gear.tire.K[1] == pytest.approx(0.1334 * 180 / math.pi)
     assert ac.controls.rudder_limit == pytest.approx(math.radians(25))
     assert [e.name for e in ac.engines] == ["left_outboard", "left_inboard", "right_inboard", "right_outboard"]
-    assert ac.outboard_engines() == [0, 3]
+    assert outboard_engines(ac.engines) == [0, 3]
     assert ac.missing_for("vmcg") == []
 
 

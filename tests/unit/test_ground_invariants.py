@@ -9,6 +9,7 @@ import pytest
 
 from flighttest import GroundConditions, load_aircraft
 from flighttest.constants import G0
+from flighttest.critical_engine import mirror_symmetric
 from flighttest.ground import find_vmcg, simulate_engine_failure
 from flighttest.ground.model import N_STATE, Output, State, derivatives, n_outputs
 from flighttest.ground.parameters import build_model
@@ -130,7 +131,7 @@ def test_critical_on_a_symmetric_airplane_without_crosswind_is_either_outboard(a
     right = find_vmcg(aircraft, replace(cond, failed_engine="right_outboard"))
     assert abs(left.V_mcg - right.V_mcg) < 1e-9
     assert critical.failed_engine == "right_outboard" and critical.V_mcg == right.V_mcg
-    assert aircraft.engines_mirror_symmetric()
+    assert mirror_symmetric(aircraft.engines)
 
 
 def test_an_instant_reaction_is_the_limit_of_short_delays(aircraft, cond):

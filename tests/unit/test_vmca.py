@@ -11,6 +11,7 @@ from flighttest.air import crossover_mass, vmca, vmca_sweep
 from flighttest.units import KNOT, POUND
 from flighttest.atmosphere import isa, tas_to_cas, tas_to_eas
 from flighttest.constants import G0
+from flighttest.critical_engine import engine_index
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "b747-100.yaml"
 LIGHT, HEAVY = 440_000 * POUND, 640_000 * POUND  # one weight on each branch [kg]
@@ -35,7 +36,7 @@ def with_model(aircraft, part, **updates):
 def residuals(aircraft, cond, r):
     """Side force, yawing and rolling moment coefficients of a result (Cavanaugh 2004, eqs 1-3)."""
     air, g = aircraft.aerodynamics.air, aircraft.geometry
-    arm = aircraft.engines[aircraft.engine(r.failed_engine)].lateral
+    arm = aircraft.engines[engine_index(aircraft.engines, r.failed_engine)].lateral
     phi = -np.sign(arm) * cond.bank
     rho = isa(cond.altitude, cond.delta_isa).density
     q = 0.5 * rho * r.V_mca_tas**2
