@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -67,6 +68,31 @@ def registry() -> "pint.UnitRegistry":
     return pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 
 
+# Number syntax pint reads differently from a person: "1,5 s" is 15 s to pint (a thousands comma)
+# and "54 500 kg" is 54 x 500 kg. Units whose name means different masses on either side of the
+# Atlantic: pint's "ton" is the US short ton (907.2 kg).
+_DIGIT_COMMA = re.compile(r"\d,\d")
+_DIGIT_SPACE = re.compile(r"\d\s+[-+]?(\d[\d.]*|\.\d+)(?![\d.]*\s*/)")  # not "0.1 1/deg"
+_AMBIGUOUS_UNITS = {
+    "ton": "'t' (1000 kg), 'short_ton' (907.2 kg) or 'long_ton' (1016 kg)",
+    "tons": "'t' (1000 kg), 'short_ton' (907.2 kg) or 'long_ton' (1016 kg)",
+}
+
+
+def _ambiguity(text: str) -> str | None:
+    """Why ``text`` cannot be read safely, or None."""
+    if "," in text:
+        if _DIGIT_COMMA.search(text):
+            return "a comma in a number is ambiguous (decimal or thousands separator): write '1.5', '54500'"
+        return "a comma is not part of a quantity: give one value such as '1.5 s'"
+    if _DIGIT_SPACE.search(text):
+        return "digits separated by a space are read as a product ('54 500' is 54 x 500): write '54500'"
+    for word in re.findall(r"[A-Za-z_]+", text):
+        if word in _AMBIGUOUS_UNITS:
+            return f"the unit {word!r} is ambiguous: write {_AMBIGUOUS_UNITS[word]}"
+    return None
+
+
 def _dimensionality(dimension: str):
     ureg = registry()
     unit = DIMENSIONS[dimension][0]
@@ -108,6 +134,9 @@ def to_si(value: str | float | int, dimension: str) -> float:
         raise UnitError(f"expected {label} such as '{example}', found {type(value).__name__} {value!r}")
     ureg = registry()
     text = value.strip().replace("^", "**")
+    ambiguity = _ambiguity(text)
+    if ambiguity:
+        raise UnitError(f"cannot read {value!r} as {label}: {ambiguity} (example: '{example}')")
     try:
         quantity = ureg.Quantity(text)
     except Exception as exc:  # pint raises several types (UndefinedUnitError, DimensionalityError, ...)
@@ -123,10 +152,14 @@ def to_si(value: str | float | int, dimension: str) -> float:
     angle_power = dict(ureg.get_root_units(quantity.units)[1]._units).get("radian", 0)
     if angle_power != _ANGLE_POWER.get(dimension, 0):
         raise UnitError(f"expected {label} such as '{example}', found {value!r} (angle units do not match)")
-    if dimension == "temperature_difference":
-        magnitude = quantity.to("delta_degC").magnitude
-    else:
-        magnitude = quantity.to(unit).magnitude if unit else quantity.to("").magnitude
+    try:
+        if dimension == "temperature_difference":
+            magnitude = quantity.to("delta_degC").magnitude
+        else:
+            magnitude = quantity.to(unit).magnitude if unit else quantity.to("").magnitude
+    except Exception:  # pint: an offset temperature ("10 degC") where a difference is meant
+        hint = " (a temperature difference is written '10 delta_degC' or '10 K')" if "temperature" in dimension else ""
+        raise UnitError(f"expected {label} such as '{example}', found {value!r}{hint}") from None
     return _finite(float(magnitude), example, label)
 
 

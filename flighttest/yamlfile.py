@@ -18,7 +18,14 @@ from pydantic import BaseModel, ValidationError
 
 from .errors import InputError, Problem
 
-__all__ = ["load_yaml", "line_of", "problems_from_validation", "validate", "tag_problems", "yaml11_hint"]
+__all__ = ["load_yaml", "line_of", "problems_from_validation", "validate", "tag_problems", "yaml11_hint",
+           "MAX_FILE_BYTES", "MAX_NODES"]
+
+#: Largest input file read [bytes] (a 100,000-point campaign written point by point is ~10 MB).
+MAX_FILE_BYTES = 64 * 2**20
+#: Most YAML nodes a file may expand to once its aliases are followed (a "billion laughs" file
+#: expands a few lines to ~10^9 nodes; a 100,000-point campaign has ~10^6).
+MAX_NODES = 5_000_000
 
 
 def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
@@ -36,14 +43,12 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
         If the file is missing, unreadable, not YAML, uses tags, has duplicate keys, or is empty.
     """
     file = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError.single(file, "file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError.single(file, f"cannot read the file: {exc}") from None
+    text = _read_text(Path(path), file)
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
+        if _expanded_size(root) > MAX_NODES:
+            raise InputError.single(file, f"the YAML aliases expand this file to more than {MAX_NODES:,} nodes or into itself "
+                                    "(an alias bomb?); write the values out")
         data = yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 - SafeLoader
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
@@ -51,7 +56,11 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
         reason = getattr(exc, "problem", None) or str(exc)
         if "could not determine a constructor" in str(exc):
             reason = "YAML tags are not allowed (" + str(reason).strip() + ")"
+        elif "'\\t'" in str(reason):
+            reason = f"{reason} (a tab: YAML indents and separates with spaces only)"
         raise InputError.single(file, f"not valid YAML: {reason}", line=line) from None
+    except RecursionError:
+        raise InputError.single(file, "not valid YAML for flighttest: nested too deeply") from None
     if data is None:
         raise InputError.single(file, "the file is empty")
     problems = list(_duplicate_keys(root, file))
@@ -60,7 +69,56 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
     return data, root, text
 
 
-def _duplicate_keys(node: yaml.Node | None, file: str, path: str = ""):
+def _read_text(path: Path, file: str) -> str:
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`."""
+    try:
+        if not path.exists():
+            raise InputError.single(file, "file not found")
+        if not path.is_file():
+            raise InputError.single(file, "not a regular file (a folder, device or pipe); give a YAML file")
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError.single(file, f"the file is {size / 2**20:.0f} MiB; flighttest reads files of at most "
+                                    f"{MAX_FILE_BYTES // 2**20} MiB")
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise InputError.single(file, f"cannot read the file: {exc.strerror or exc}") from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise InputError.single(file, f"byte 0x{raw[exc.start]:02x} is not UTF-8; save the file as UTF-8",
+                                line=line) from None
+
+
+def _expanded_size(root: yaml.Node | None) -> int:
+    """Number of nodes of the tree with every alias followed, counted without expanding it."""
+    sizes: dict[int, int] = {}
+    entered: set[int] = set()
+    stack = [(root, False)] if root is not None else []
+    while stack:  # iterative post-order: shared (aliased) nodes are counted once each, then reused
+        node, children_done = stack.pop()
+        if id(node) in sizes:
+            continue
+        children = [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else (
+            node.value if isinstance(node, yaml.SequenceNode) else [])
+        if children_done:
+            sizes[id(node)] = min(1 + sum(sizes[id(c)] for c in children), MAX_NODES + 1)
+        elif id(node) in entered:  # an alias to one of its own parents: infinite
+            return MAX_NODES + 1
+        else:
+            entered.add(id(node))
+            stack.append((node, True))
+            stack.extend((c, False) for c in children if id(c) not in sizes)
+    return sizes.get(id(root), 0)
+
+
+def _duplicate_keys(node: yaml.Node | None, file: str, path: str = "", seen_nodes: set[int] | None = None):
+    # An aliased node is the same object wherever it is used: check it once.
+    seen_nodes = set() if seen_nodes is None else seen_nodes
+    if id(node) in seen_nodes:
+        return
+    seen_nodes.add(id(node))
     if isinstance(node, yaml.MappingNode):
         seen: set[str] = set()
         for key, value in node.value:
@@ -69,10 +127,10 @@ def _duplicate_keys(node: yaml.Node | None, file: str, path: str = ""):
             if name in seen:
                 yield Problem(file, key.start_mark.line + 1, here, "duplicate key")
             seen.add(name)
-            yield from _duplicate_keys(value, file, here)
+            yield from _duplicate_keys(value, file, here, seen_nodes)
     elif isinstance(node, yaml.SequenceNode):
         for i, item in enumerate(node.value):
-            yield from _duplicate_keys(item, file, f"{path}.{i}" if path else str(i))
+            yield from _duplicate_keys(item, file, f"{path}.{i}" if path else str(i), seen_nodes)
 
 
 def line_of(root: yaml.Node | None, loc: tuple) -> int | None:

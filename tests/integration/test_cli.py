@@ -26,7 +26,7 @@ BAD = sorted((ROOT / "tests" / "data" / "bad").glob("*.yaml"))
 #: What a few of the bad files must say (the rest are checked for file, line and exit status).
 EXPECTED = {
     "empty.yaml": (1, "the file is empty"),
-    "binary.yaml": (1, "cannot read the file"),
+    "binary.yaml": (1, "byte 0xff is not UTF-8; save the file as UTF-8"),
     "not-yaml.yaml": (3, "not valid YAML"),
     "missing-aircraft.yaml": (3, "aircraft file not found"),
     "unknown-key-point.yaml": (6, "points.0.wieght: unknown key"),

@@ -1,0 +1,7 @@
+format: flighttest-campaign/1
+title: hostile input
+aircraft: ../../../campaigns/aircraft/huang2011-4eng.yaml
+# résumé of the test
+points:
+  - kind: vmcg
+    weight: 54 t

@@ -1,0 +1,63 @@
+"""Mistaken and hostile input (issue 13): each case ends in exit 2 with a message that names the
+file, the line where there is one, and what to write instead; never a traceback, a hang or a
+silent misreading. The corpus is ``tests/data/hostile/`` (one file per case) plus paths that are
+not files."""
+
+from __future__ import annotations
+
+import re
+import time
+from pathlib import Path
+
+import pytest
+
+from flighttest.cli import main
+
+HOSTILE = Path(__file__).resolve().parents[1] / "data" / "hostile"
+
+#: file -> (line, what the message must say). Classes: silent misreadings (number syntax and
+#: ambiguous units), pint's offset-temperature error, YAML hangs (alias bomb, alias cycle), deep
+#: nesting, encoding and tab locations.
+CASES = {
+    "comma-decimal.yaml": (7, "a comma in a number is ambiguous"),
+    "space-in-number.yaml": (6, "digits separated by a space"),
+    "ambiguous-ton.yaml": (6, "'ton' is ambiguous: write 't' (1000 kg)"),
+    "delta-isa-in-degC.yaml": (7, "'10 delta_degC' or '10 K'"),
+    "alias-bomb.yaml": (1, "the YAML aliases expand this file"),
+    "alias-cycle.yaml": (1, "the YAML aliases expand this file"),
+    "deep-nesting.yaml": (1, "nested too deeply"),
+    "latin1-byte.yaml": (4, "byte 0xe9 is not UTF-8; save the file as UTF-8"),
+    "tab-after-key.yaml": (6, "a tab: YAML indents and separates with spaces"),
+}
+
+
+def test_every_corpus_file_has_a_case():
+    assert sorted(p.name for p in HOSTILE.glob("*.yaml")) == sorted(CASES)
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_hostile_file_exits_2_with_file_line_and_remedy(name, capsys):
+    path = HOSTILE / name
+    line, says = CASES[name]
+    start = time.perf_counter()
+    assert main(["check", str(path)]) == 2
+    assert time.perf_counter() - start < 10.0, "no hang"
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert re.search(rf"^error: {re.escape(str(path))}:{line}: ", err, flags=re.M), err
+    assert says in err
+
+
+@pytest.mark.parametrize("path", ["/dev/zero", str(HOSTILE)])
+def test_a_path_that_is_not_a_regular_file_is_refused_without_reading_it(path, capsys):
+    assert main(["check", path]) == 2
+    assert "not a regular file" in capsys.readouterr().err
+
+
+def test_numbers_people_write_still_read():
+    from flighttest.units import to_si
+
+    assert to_si("0.1 1/deg", "per_angle") == pytest.approx(5.729577951308232)
+    assert to_si("1e-5 s^2/m^2", "per_speed_squared") == 1e-5
+    assert to_si("54500 kg", "mass") == 54500.0 and to_si("54.5 t", "mass") == 54500.0
+    assert to_si("10 K", "temperature_difference") == 10.0
