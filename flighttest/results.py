@@ -22,9 +22,11 @@ __all__ = [
 ]
 
 #: How an engine-failure run ended.
-#: ``recovered``: path parallel to the centerline again with d_max within the limit;
-#: ``exceeded``: the deviation passed the limit (the run may stop there: d_max is then a lower bound);
-#: ``not_parallel``: liftoff (V_R) or the time limit came before the path was parallel again.
+#: ``recovered``: recovery to a direction parallel to the centerline completed before V_R
+#: (:mod:`flighttest.ground.simulate`) with d_max within the limit;
+#: ``exceeded``: the deviation passed the limit before recovery was completed (the run may stop
+#: there: d_max is then a lower bound);
+#: ``not_parallel``: liftoff (V_R) or the time limit came before recovery was completed.
 Outcome = Literal["recovered", "exceeded", "not_parallel"]
 
 
@@ -81,13 +83,21 @@ class RunSummary:
 
     V_ef: float  #: engine-failure speed, calibrated airspeed [m/s]
     outcome: Outcome
-    d_max: float  #: largest |lateral deviation| of the CG until the path is parallel [m]
+    d_max: float  #: largest |lateral deviation| of the CG until recovery to parallel is completed [m]
     t_d_max: float  #: time of d_max after the cut [s]
     x_d_max: float  #: distance along the runway at d_max [m]
     d_max_main_gear: float  #: largest |deviation| of the outermost main gear [m]
     t_end: float  #: time at which the run ended [s]
     V_end: float  #: calibrated airspeed at the end [m/s]
+    #: where the integration stopped: ``parallel`` is completed recovery (``end="parallel"``)
     ended_by: Literal["parallel", "liftoff", "time_limit", "deviation_stop"]
+    t_parallel: float | None = None  #: first return of the path to parallel after the cut [s] (None: none)
+    t_recovered: float | None = None  #: recovery to parallel completed [s] (None: not before the run ended)
+    #: largest deviation of the CG toward the failed engine over the run as integrated [m] (with
+    #: ``end="rotation"``: up to V_R, after the recovery too), while the path has stayed within
+    #: 90 deg of the runway direction (full rudder held long after the recovery loops the airplane)
+    toward_failed_max: float | None = None
+    toward_failed_max_main_gear: float | None = None  #: the same for the outermost main wheel [m]
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -58,7 +58,10 @@ class Output(IntEnum):
     FY_MAIN_LEFT = 6  #: tire side force, left main gear, body y [N]
     FY_MAIN_RIGHT = 7  #: tire side force, right main gear, body y [N]
     FY_NOSE = 8  #: tire side force, nose gear, body y [N]
-    THRUST = 9  #: thrust of engine 0 [N]; engine i at THRUST + i
+    RUDDER_COMMAND = 9  #: rudder the pilot commands [rad] (eq. 21)
+    AILERON_COMMAND = 10  #: aileron the pilot commands [rad] (eq. 22)
+    ELEVATOR_COMMAND = 11  #: elevator the pilot commands [rad] (eq. 23)
+    THRUST = 12  #: thrust of engine 0 [N]; engine i at THRUST + i
 
 
 def n_outputs(n_engines: int) -> int:
@@ -83,6 +86,11 @@ def derivatives(t, state, reacted, params, tables, d_state, outputs):
         The point (:mod:`flighttest.ground.parameters`).
     d_state, outputs : ndarray
         Receive the derivative (per second) and the outputs.
+
+    The surface rows of ``d_state`` are the lags' rates (command - deflection) / T, for an
+    integrator that wants them (``solve_ivp`` in the benchmark); the simulation's own integrator
+    reads the commands from ``outputs`` and moves the surfaces by the exact solution of the lag
+    instead (:mod:`flighttest.ground.simulate`), which is stable for any time constant.
     """
     V_k, chi, psi, r = state[State.V_K], state[State.CHI], state[State.PSI], state[State.R]
     delta_r, delta_a, delta_e = state[State.DELTA_R], state[State.DELTA_A], state[State.DELTA_E]
@@ -111,6 +119,9 @@ def derivatives(t, state, reacted, params, tables, d_state, outputs):
     d_state[State.DELTA_A] = (aileron - delta_a) / params.aileron_time_constant
     d_state[State.DELTA_E] = (elevator - delta_e) / params.elevator_time_constant
 
+    outputs[Output.RUDDER_COMMAND] = rudder
+    outputs[Output.AILERON_COMMAND] = aileron
+    outputs[Output.ELEVATOR_COMMAND] = elevator
     outputs[Output.V_A] = V_a
     outputs[Output.BETA] = beta
     outputs[Output.Q] = q

@@ -57,9 +57,13 @@ def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, 
     of about F_y sin(beta_k) against the path (50 kN in the example, as much as the net thrust)."""
     run = simulate_engine_failure(AIRCRAFT, GroundConditions(mass=mass, cg=cg, t_pd=t_pd), V_ef,
                                   failed_engine="right_outboard")
-    h = run.history
-    assert np.all(h.y >= -1e-9), "a right failure never takes the CG left of the centerline before parallel"
+    h, s = run.history, run.summary
+    before = h.t <= (s.t_parallel if s.t_parallel is not None else np.inf)
+    assert np.all(h.y[before] >= -1e-9), "a right failure never takes the CG left of the centerline before parallel"
     rolling = np.abs(h.beta_k[1:]) < np.radians(5.0)
     assert np.all(np.diff(h.V)[rolling] > 0), "the operating engines keep accelerating the airplane"
     assert h.V[-1] > h.V[0]
-    assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-9)
+    # d_max: toward the failed engine until recovery is completed, its peak located inside a step
+    # (the rows are the step ends, up to 1 mm from that peak).
+    recovering = h.t <= (s.t_recovered if s.t_recovered is not None else np.inf)
+    assert np.max(h.y[recovering]) - 1e-12 <= s.d_max <= np.max(h.y[recovering]) + 1e-3

@@ -117,11 +117,18 @@ def test_critical_engine_is_the_upwind_outboard_in_a_crosswind(aircraft, cond):
 
 def test_parallel_event_is_where_the_deviation_peaks(aircraft, cond):
     run = simulate_engine_failure(aircraft, cond, 45.0)
-    h = run.history
-    assert run.summary.ended_by == "parallel"
-    assert abs(h.chi[-1]) < 1e-12
-    assert run.summary.d_max == pytest.approx(np.max(np.abs(h.y)), abs=1e-12)
-    assert run.summary.d_max == pytest.approx(h.y[-1], abs=1e-12)
+    h, s = run.history, run.summary
+    assert s.ended_by == "parallel" and s.outcome == "recovered"
+    # The path turns parallel inside a step: chi changes sign across t_parallel, and the deviation
+    # peaks there (cubic Hermite on y), a little above the largest step-end value.
+    before, after = h.chi[h.t < s.t_parallel][-1], h.chi[h.t > s.t_parallel][0]
+    assert before > 0.0 >= after
+    assert s.t_d_max == s.t_parallel
+    assert np.max(h.y) <= s.d_max <= np.max(h.y) + 1e-3
+    # Located inside the step, the peak is the one of a run with 8 times smaller steps to 1 mm.
+    fine = simulate_engine_failure(aircraft, cond, 45.0, dt=0.0025, keep_history=False).summary
+    assert s.d_max == pytest.approx(fine.d_max, abs=1e-3)
+    assert s.t_parallel == pytest.approx(fine.t_parallel, abs=1e-3)
 
 
 def test_critical_on_a_symmetric_airplane_without_crosswind_is_either_outboard(aircraft, cond):
