@@ -59,7 +59,7 @@ aerodynamics:
     C_Y_beta: "-1.0 1/rad"           # [estimated]
     C_Y_dr: "0.30 1/rad"             # [estimated] fin arm about 17 m
     C_n_beta: "0.12 1/rad"           # [estimated]
-    C_n_dr: "-0.16 1/rad"            # [estimated]
+    C_n_dr: "-0.18 1/rad"            # [estimated]
     C_n_r: "-0.20 1/rad"             # [estimated]
     C_l_beta: "-0.10 1/rad"          # [estimated]
     C_l_dr: "0.02 1/rad"             # [estimated]

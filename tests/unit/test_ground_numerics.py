@@ -1,0 +1,76 @@
+"""Numerics of the ground run: lags stable for every time constant, step-size convergence, faults."""
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flighttest import GroundConditions, load_aircraft
+from flighttest.ground import find_vmcg, simulate_engine_failure
+from flighttest.ground.parameters import build_model
+from flighttest.ground.simulate import run_model
+
+AIRCRAFT_DIR = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft"
+EXAMPLE = load_aircraft(AIRCRAFT_DIR / "huang2011-4eng.yaml")
+TWINJET = load_aircraft(AIRCRAFT_DIR / "twinjet.yaml")
+EXAMPLE_POINT = GroundConditions(mass=54_000.0, cg=0.25, t_pd=1.0, failed_engine="right_outboard")
+TWINJET_POINT = GroundConditions(mass=70_000.0, cg=0.25, t_pd=1.0, failed_engine="right")
+
+
+def with_controls(aircraft, **controls):
+    return aircraft.model_copy(update={"controls": aircraft.controls.model_copy(update=controls)})
+
+
+def test_vmcg_rises_with_the_rudder_time_constant_down_to_a_step():
+    speeds = [find_vmcg(with_controls(EXAMPLE, rudder_time_constant=T), EXAMPLE_POINT).V_mcg
+              for T in (0.001, 0.005, 0.0125, 0.05)]
+    assert None not in speeds
+    assert all(b >= a - 1e-9 for a, b in zip(speeds, speeds[1:])), speeds
+    assert abs(speeds[0] - speeds[1]) <= 0.1, speeds
+
+
+@pytest.mark.parametrize("surface", ["rudder", "aileron", "elevator"])
+def test_a_very_fast_actuator_is_a_step_input(surface):
+    # T = 1 us with the 20 ms step: the surface is at its command after the first step (the RK4
+    # stage on the lag used to diverge here), and the run is close to one with T = 0.1 ms.
+    fast = with_controls(EXAMPLE, **{f"{surface}_time_constant": 1e-6})
+    faster = with_controls(EXAMPLE, **{f"{surface}_time_constant": 1e-4})
+    h = simulate_engine_failure(fast, EXAMPLE_POINT, 40.0).history
+    h2 = simulate_engine_failure(faster, EXAMPLE_POINT, 40.0).history
+    assert np.all(np.isfinite(h.y)) and abs(h.y[-1] - h2.y[-1]) < 0.01
+    if surface == "rudder":
+        reacted = np.nonzero(h.t > EXAMPLE_POINT.t_pd + 0.02)[0][0]
+        assert h.delta_r[reacted] == pytest.approx(EXAMPLE.controls.rudder_limit, rel=1e-9)
+
+
+def test_the_lags_are_exact_for_a_held_command():
+    # Rudder after the reaction follows delta = limit (1 - exp(-(t - t_pd) / T_r)) exactly (no
+    # rudder schedule: the command is constant), whatever the step.
+    T_r = EXAMPLE.controls.rudder_time_constant
+    h = simulate_engine_failure(EXAMPLE, EXAMPLE_POINT, 40.0, dt=0.05).history
+    after = h.t >= EXAMPLE_POINT.t_pd
+    expected = EXAMPLE.controls.rudder_limit * (1.0 - np.exp(-(h.t[after] - EXAMPLE_POINT.t_pd) / T_r))
+    assert np.max(np.abs(h.delta_r[after] - expected)) < 1e-12
+
+
+@pytest.mark.parametrize("aircraft, point", [(EXAMPLE, EXAMPLE_POINT), (TWINJET, TWINJET_POINT),
+                                             (TWINJET, replace(TWINJET_POINT, t_pd=0.0))],
+                         ids=["example", "twinjet", "twinjet-instant"])
+def test_vmcg_converges_with_the_step(aircraft, point):
+    v = {dt: find_vmcg(aircraft, point, tolerance=0.005, dt=dt).V_mcg for dt in (0.02, 0.01, 0.005)}
+    assert None not in v.values()
+    assert abs(v[0.02] - v[0.005]) < 0.05
+    assert abs(v[0.01] - v[0.005]) <= abs(v[0.02] - v[0.005]) + 0.01
+
+
+def test_an_unphysical_state_is_an_error_naming_the_cause():
+    model = build_model(EXAMPLE, EXAMPLE_POINT, "right_outboard")
+    spinning = replace(model, params=model.params._replace(yaw_inertia=1.0))
+    with pytest.raises(FloatingPointError, match="yaw rate|sideslip|not finite"):
+        run_model(spinning, 40.0)
+
+
+def test_a_non_positive_step_is_refused():
+    with pytest.raises(ValueError, match="integration step"):
+        simulate_engine_failure(EXAMPLE, EXAMPLE_POINT, 40.0, dt=0.0)
