@@ -40,13 +40,16 @@ the exact solution of their first-order lags with the pilot's command held at it
 start of the step, delta = c + (delta_0 - c) exp(-tau / T). That is stable for every time constant
 T > 0 and tends to the step input as T -> 0 (an RK4 stage on a lag diverges for T below about
 dt / 2.8, 7 ms at the default step). The engine spool-down (eq. 25) is the closed form in t, exact
-for any T_p. The step grid is broken at the pilot's reaction t_pd so that no step straddles the
+for any T_p. At a very low path speed the tires make the track angle a fast mode (rate up to
+K(0) g / V_k); the step is cut there to keep RK4 stable (:data:`TIRE_MODE_STEP`; below about
+2 m/s at the default step). The step grid is broken at the pilot's reaction t_pd so that no step straddles the
 rudder and aileron command step (an RK step across it makes an O(dt) error). The path-parallel
 event (and the peak of the deviation there, by cubic Hermite interpolation of y_e) and liftoff are
 located inside their step. A non-finite or unphysical state (NaN, path speed <= 0, |beta_k| > 90
 deg, |r| > 2 rad/s) stops the run with a :class:`FloatingPointError` naming the cause, so that the
-point is an error, never a result. The step ``dt`` is a parameter (default :data:`DT`); the
-step-size convergence is tested in ``tests/unit/test_ground_numerics.py``.
+point is an error, never a result. The step ``dt`` is a parameter (default :data:`DT` = 0.04 s:
+V_MCG within 0.005 m/s, d_max within 5 mm of a 5 ms step on both example airplanes); the step-size
+convergence is tested in ``tests/unit/test_ground_numerics.py``.
 """
 
 from __future__ import annotations
@@ -70,15 +73,17 @@ if TYPE_CHECKING:
 
 __all__ = ["simulate_engine_failure", "run_model", "DT", "T_MAX"]
 
-#: Default integration step [s]; halving it changes V_MCG by < 0.05 m/s (tests/unit/test_ground_numerics.py).
-DT = 0.02
+#: Default integration step [s]: V_MCG within 0.05 m/s (in practice 0.005 m/s) of a 5 ms step
+#: (tests/unit/test_ground_numerics.py); the surfaces' exact lags leave no stiff state in RK4.
+DT = 0.04
 #: Longest run [s] after the cut.
 T_MAX = 60.0
 
 _ENDED_BY = ("parallel", "liftoff", "time_limit", "deviation_stop")
 #: What :func:`_integrate` found unphysical (index 0: nothing).
 _FAULTS = ("", "a state is not finite (NaN or infinite)", "the path speed fell to zero or below",
-           "the path sideslip |beta_k| exceeds 90 deg", "the yaw rate |r| exceeds 2 rad/s (115 deg/s)")
+           "the path sideslip |beta_k| exceeds 90 deg", "the yaw rate |r| exceeds 2 rad/s (115 deg/s)",
+           "the time history outgrew its buffer (steps cut at a very low path speed)")
 #: Completed recovery: the failed engine's transient thrust and the rudder and aileron travel left
 #: are within this fraction of their initial amounts (a time of ln(1 / SETTLED) = 3.0 time constants).
 SETTLED = 0.05
@@ -86,6 +91,8 @@ SETTLED = 0.05
 BETA_K_MAX = 0.5 * math.pi
 #: Yaw rate beyond which the run is stopped as unphysical [rad/s].
 YAW_RATE_MAX = 2.0
+#: Largest (tire mode rate x step) [-]; RK4 is stable below 2.8.
+TIRE_MODE_STEP = 1.4
 _N_KINEMATIC = int(State.DELTA_R)  # x_e ... r: the RK4 states; the surfaces follow their exact lags
 
 
@@ -209,13 +216,15 @@ def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params,
     # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
     n1 = int(math.ceil(t_pd / dt - 1e-9)) if t_pd > 0.0 else 0
     dt1 = t_pd / n1 if n1 > 0 else dt
+    # The tires make the track angle a fast mode at low speed, rate up to K(0) g / V_k; RK4 is
+    # stable for rate * step < 2.8: the step is cut to keep it below TIRE_MODE_STEP.
+    tire_rate = tables.tire_K[0] * params.gravity
     # Completed recovery needs the failed engine's transient thrust, and the rudder and aileron
     # after the reaction, within SETTLED of their initial amounts (eq. 25 and the lags).
     log_settled = math.log(1.0 / SETTLED)
     t_settled = max(params.spool_down_time_constant * log_settled,
                     t_pd + max(params.rudder_time_constant, params.aileron_time_constant) * log_settled)
     t = 0.0
-    k = 0
     n_rec = 0
     d_max, t_dmax, x_dmax = 0.0, 0.0, 0.0
     # Deviations count toward the failed engine (side * y; |y| with all engines running): the
@@ -227,7 +236,7 @@ def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params,
     forward = True
     ended = 2
     while True:
-        reacted = k >= n1
+        reacted = t >= t_pd - 1e-9
         derivatives(t, state, reacted, params, tables, k1, outputs_start)
         # Completed recovery, checked where the derivative is known: parallel once, the asymmetry
         # and the inputs settled, and neither the path, the yaw rate nor the yaw acceleration
@@ -238,13 +247,18 @@ def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params,
             if not to_rotation:
                 ended = 0
                 break
-        step = dt if reacted else dt1
+        step = dt if reacted else min(dt1, t_pd - t)
+        if tire_rate * step > TIRE_MODE_STEP * state[State.V_K]:
+            step = TIRE_MODE_STEP * state[State.V_K] / tire_rate
         if t + step > t_max:
             step = t_max - t
         if step <= 1e-12:
             ended = 2
             break
         if record:
+            if n_rec >= hist_t.shape[0] - 1:
+                fault, t_fault = 5, t
+                break
             n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
         _rk4_stages(t, step, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new)
         fault = _state_fault(new)
@@ -291,7 +305,6 @@ def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params,
         for j in range(N_STATE):
             state[j] = new[j]
         t = t_new
-        k += 1
         dev = side * state[State.Y_E] if side != 0.0 else abs(state[State.Y_E])
         if recovering:
             if dev > d_max:
@@ -317,7 +330,7 @@ def _integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params,
             ended = 3
             break
     if fault == 0 and ended != 0:
-        derivatives(t, state, k >= n1, params, tables, k1, outputs)
+        derivatives(t, state, t >= t_pd - 1e-9, params, tables, k1, outputs)
         outputs_start[:] = outputs
     if record and fault == 0:
         n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
@@ -383,7 +396,8 @@ def run_model(
     psi0 = 0.0
     if params.wind_y != 0.0:
         params, psi0 = _crosswind_trim(params, model.tables, V_k0)
-    n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 4 if keep_history else 0
+    # rows: the steps, those before t_pd, and steps cut at a low path speed (below ~2 m/s at dt 0.04 s)
+    n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 1000 if keep_history else 0
     hist_t = np.zeros(n_max)
     hist_state = np.zeros((n_max, N_STATE))
     hist_outputs = np.zeros((n_max, n_outputs(len(model.engine_names))))

@@ -59,7 +59,9 @@ def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, 
                                   failed_engine="right_outboard")
     h, s = run.history, run.summary
     before = h.t <= (s.t_parallel if s.t_parallel is not None else np.inf)
-    assert np.all(h.y[before] >= -1e-9), "a right failure never takes the CG left of the centerline before parallel"
+    # (to a micrometre: in the first tenth of a second the yaw rate's slip at the fixed nose wheel,
+    # ahead of the CG, nearly cancels that of the main gear and the sum may pull 10^-8 m left)
+    assert np.all(h.y[before] >= -1e-6), "a right failure never takes the CG left of the centerline before parallel"
     rolling = np.abs(h.beta_k[1:]) < np.radians(5.0)
     assert np.all(np.diff(h.V)[rolling] > 0), "the operating engines keep accelerating the airplane"
     assert h.V[-1] > h.V[0]

@@ -9,7 +9,7 @@ import pytest
 from flighttest import GroundConditions, load_aircraft
 from flighttest.ground import find_vmcg, simulate_engine_failure
 from flighttest.ground.parameters import build_model
-from flighttest.ground.simulate import run_model
+from flighttest.ground.simulate import DT, run_model
 
 AIRCRAFT_DIR = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft"
 EXAMPLE = load_aircraft(AIRCRAFT_DIR / "huang2011-4eng.yaml")
@@ -58,10 +58,29 @@ def test_the_lags_are_exact_for_a_held_command():
                                              (TWINJET, replace(TWINJET_POINT, t_pd=0.0))],
                          ids=["example", "twinjet", "twinjet-instant"])
 def test_vmcg_converges_with_the_step(aircraft, point):
-    v = {dt: find_vmcg(aircraft, point, tolerance=0.005, dt=dt).V_mcg for dt in (0.02, 0.01, 0.005)}
+    # The default step (DT = 0.04 s) and its halvings give V_MCG within 0.05 m/s of a step of 5 ms
+    # (in fact within the 5 mm/s bracket); d_max at a given speed within a centimetre.
+    steps = (DT, 0.02, 0.01, 0.005)
+    v = {dt: find_vmcg(aircraft, point, tolerance=0.005, dt=dt).V_mcg for dt in steps}
     assert None not in v.values()
-    assert abs(v[0.02] - v[0.005]) < 0.05
+    for dt in steps[:-1]:
+        assert abs(v[dt] - v[0.005]) < 0.05, v
     assert abs(v[0.01] - v[0.005]) <= abs(v[0.02] - v[0.005]) + 0.01
+    d = {dt: simulate_engine_failure(aircraft, point, v[0.005], dt=dt, keep_history=False).summary.d_max
+         for dt in (DT, 0.005)}
+    assert abs(d[DT] - d[0.005]) < 0.01
+
+
+def test_the_step_is_cut_where_the_tires_make_a_fast_mode():
+    # At 1.02 m/s the tires' track-angle mode has a rate of about K(0) g / V = 74 1/s: an RK4 step of
+    # 0.04 s would diverge (rate x step = 2.95 > 2.8); the run cuts its steps and matches a fine one.
+    point = replace(EXAMPLE_POINT, t_pd=0.3)
+    coarse = simulate_engine_failure(EXAMPLE, point, 1.02, dt=DT).history
+    fine = simulate_engine_failure(EXAMPLE, point, 1.02, dt=0.002).history
+    assert np.all(np.isfinite(coarse.y)) and np.all(np.abs(coarse.beta_k) < 0.5)
+    assert np.min(np.diff(coarse.t)) < 0.02
+    t = 3.0
+    assert np.interp(t, coarse.t, coarse.psi) == pytest.approx(np.interp(t, fine.t, fine.psi), abs=1e-3)
 
 
 def test_an_unphysical_state_is_an_error_naming_the_cause():
