@@ -19,7 +19,7 @@ from .atmosphere import isa
 from .units import FOOT, KNOT
 
 __all__ = ["Column", "COLUMNS", "CONDITIONS", "RESULT_COLUMNS", "column", "conditions_record", "result_row",
-           "display", "format_value"]
+           "display", "format_value", "vmcg_below_floor"]
 
 Kind = Literal["vmcg", "vmca"]
 
@@ -83,6 +83,17 @@ def _window(i: int) -> Callable[[dict], Any]:
     return lambda record: (_part(record, "vmcg").get("window") or (None, None))[i]
 
 
+def vmcg_below_floor(vmcg: dict | None) -> bool | None:
+    """Whether a stored V_MCG result (``VmcgResult.to_dict()``) is controllable down to the lowest
+    speed its search tried: ``ok`` and no run below its V_mcg failed, so that V_mcg is an upper bound
+    ("at or below"; :func:`flighttest.ground.search.below_floor`). None without a V_mcg."""
+    if not vmcg or vmcg.get("status") != "ok" or vmcg.get("V_mcg") is None:
+        return None
+    if "below_floor" in vmcg:
+        return bool(vmcg["below_floor"])
+    return not any(run["V_ef"] < vmcg["V_mcg"] and run["outcome"] != "recovered" for run in vmcg.get("runs") or ())
+
+
 def _failed_engine(record: dict) -> Any:
     return _part(record, "vmcg").get("failed_engine") or _part(record, "vmca").get("failed_engine")
 
@@ -135,6 +146,8 @@ COLUMNS: tuple[Column, ...] = (
     Column("d_max_m", "d_max", "m", "m", 2, of_record=_vmcg("d_max")),
     Column("d_max_main_gear_m", "d_max (main gear)", "m", "m", 2,
            of_record=lambda r: (_part(r, "vmcg").get("governing") or {}).get("d_max_main_gear")),
+    Column("vmcg_below_floor", "V_MCG at or below the lowest speed searched", "", "", 0, "bool",
+           of_record=lambda r: vmcg_below_floor(r.get("vmcg"))),
     Column("window_low_mps", "Window low", "m/s", "m/s", 1, of_record=_window(0)),
     Column("window_high_mps", "Window high", "m/s", "m/s", 1, of_record=_window(1)),
     Column("failed_engine", "Failed engine", "", "", 0, "text", of_record=_failed_engine),

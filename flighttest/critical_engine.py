@@ -32,13 +32,18 @@ from typing import Protocol, TypeVar
 import numpy as np
 
 __all__ = ["CRITICAL", "engine_index", "outboard_engines", "mirror_symmetric", "engines_to_evaluate",
-           "most_adverse", "engine_for_single_case"]
+           "most_adverse", "engine_for_single_case", "gives_asymmetric_moment", "NO_MOMENT_REASON"]
 
 #: The ``failed_engine`` value that asks for the critical engine.
 CRITICAL = "critical"
 
 #: Crosswind component below which the wind counts as calm for the choice [m/s].
 _CALM = 1e-9
+#: Lateral thrust-line offset below which an engine counts as on the plane of symmetry [m].
+_ON_CENTERLINE = 1e-6
+#: Why a minimum control speed does not apply to the failure of such an engine.
+NO_MOMENT_REASON = ("the failed engine {name!r} is on the plane of symmetry (lateral {lateral:g} m): its failure "
+                    "gives no asymmetric thrust moment, so there is no minimum control speed to find")
 
 R = TypeVar("R")
 
@@ -102,6 +107,13 @@ def engines_to_evaluate(engines: Sequence[EngineLike], failed_engine: str, cross
     return outboard
 
 
+def gives_asymmetric_moment(engine: EngineLike) -> bool:
+    """Whether the failure of ``engine`` gives a yawing moment of thrust (its thrust line is off the
+    plane of symmetry). A centre engine (the tail engine of a three-engine airplane) does not: a
+    minimum control speed is not applicable to its failure."""
+    return abs(engine.lateral) > _ON_CENTERLINE
+
+
 def most_adverse(results: Sequence[R], speed: Callable[[R], float | None],
                  closeness: Callable[[R], float] | None = None) -> R:
     """The result that governs among the failures of :func:`engines_to_evaluate`.
@@ -114,18 +126,18 @@ def most_adverse(results: Sequence[R], speed: Callable[[R], float | None],
         The minimum control speed of a result [m/s], ``None`` where there is none (control not
         demonstrable, no balance).
     closeness : callable, optional
-        For results without a speed: how close the failure comes to demonstrating control (the
-        V_MCG search gives its best d_max [m]).
+        For results without a speed: how far the failure stays from demonstrating control, larger
+        is worse (the V_MCG search gives its best d_max [m], ``inf`` when no run came back parallel).
 
     Returns
     -------
     object
-        A result without a speed when there is one: the one of smallest ``closeness`` (the first
-        without it); otherwise the one of highest speed.
+        A result without a speed when there is one: the worst of them, of largest ``closeness``
+        (the first without it); otherwise the one of highest speed.
     """
     failed = [r for r in results if speed(r) is None]
     if failed:
-        return min(failed, key=closeness) if closeness else failed[0]
+        return max(failed, key=closeness) if closeness else failed[0]
     return max(results, key=speed)
 
 

@@ -25,9 +25,10 @@ __all__ = ["Evaluation", "evaluate_point"]
 class Evaluation:
     """What the physics found for one point."""
 
-    #: ``ok``, or ``not_demonstrable`` (V_MCG: no controllable engine-failure speed before V_R;
-    #: V_MCA: no balance)
-    status: Literal["ok", "not_demonstrable"]
+    #: ``ok``; ``not_demonstrable`` (V_MCG: no controllable engine-failure speed before V_R;
+    #: V_MCA: no balance); ``not_applicable`` (V_MCG: the failed engine gives no asymmetric moment,
+    #: a centre engine; not an error)
+    status: Literal["ok", "not_demonstrable", "not_applicable"]
     vmcg: VmcgResult | None = None  #: for vmcg points
     balance: BalanceResult | None = None  #: balance-method V_MCG, for vmcg points
     vmca: VmcaResult | None = None  #: for vmca points
@@ -64,6 +65,8 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint, *, keep_histories: bool
     """
     if point.kind == "vmcg":
         vmcg = find_vmcg(aircraft, point.conditions, keep_histories=keep_histories)
+        if vmcg.status == "not_applicable":
+            return Evaluation("not_applicable", vmcg=vmcg)
         balance = balance_vmcg(aircraft, point.conditions)
         return Evaluation("ok" if vmcg.status == "ok" else "not_demonstrable", vmcg=vmcg, balance=balance)
     result = vmca(aircraft, point.conditions)

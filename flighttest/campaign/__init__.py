@@ -47,7 +47,8 @@ shows beside the results. They are not conditions and change neither the id nor 
 A point gets a readable ``label`` (its own, or built from the values that vary) and a stable
 ``point_id``: its kind and a short hash of its resolved SI conditions, so the same conditions give
 the same id in every campaign and every run. Its ``input_hash`` adds the aircraft data and the
-flighttest version: a stored result is reused on ``--resume`` only when that hash matches.
+flighttest version and a digest of the physics source (:mod:`flighttest.sources`): a stored result
+is reused on ``--resume`` only when that hash matches, so an edited physics file recomputes every point.
 
 Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
 the file, line and field.

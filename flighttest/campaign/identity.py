@@ -2,8 +2,9 @@
 
 The id depends on the kind and the resolved SI conditions only (not on the label, the file or the
 order), so the same conditions give the same id in every campaign and every run. The input hash
-adds the aircraft data and the flighttest version: ``--resume`` reuses a stored result only when it
-matches. Floats are rounded to 12 significant digits first, so that neither depends on the last bit.
+adds the aircraft data, the flighttest version and a digest of the physics source
+(:func:`flighttest.sources.physics_digest`): ``--resume`` reuses a stored result only when it
+matches, so a result computed by different code (an edited physics file) is computed again. Floats are rounded to 12 significant digits first, so that neither depends on the last bit.
 Changing anything here changes every id: stored runs could no longer be resumed.
 """
 
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from .. import __version__
+from .. import sources
 
 __all__ = ["label", "point_id", "input_hash", "digest", "file_sha256"]
 
@@ -46,9 +48,10 @@ def point_id(kind: str, record: dict[str, Any]) -> str:
 
 
 def input_hash(point_id: str, record: dict[str, Any], aircraft_digest: str) -> str:
-    """sha256 of the point's id and conditions, the aircraft data (its :func:`digest`) and the version."""
+    """sha256 of the point's id and conditions, the aircraft data (its :func:`digest`), the version and
+    the physics source (:func:`flighttest.sources.physics_digest`)."""
     return digest({"point_id": point_id, "conditions": _canonical_record(record), "aircraft": aircraft_digest,
-                   "flighttest": __version__})
+                   "flighttest": __version__, "physics": sources.physics_digest()})
 
 
 def file_sha256(path: Path) -> str:

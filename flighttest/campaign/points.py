@@ -32,7 +32,7 @@ class TestPoint:
     label: str  #: readable description, e.g. ``table1 t_pd 1.5 s``
     kind: Literal["vmcg", "vmca"]
     conditions: GroundConditions | AirConditions  #: what the physics receives
-    input_hash: str  #: sha256 of the conditions, the aircraft data and the flighttest version
+    input_hash: str  #: sha256 of the conditions, the aircraft data, the flighttest version and the physics source
     source: str  #: where in the file the point comes from, e.g. ``matrices.0`` or ``points.3``
     reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
 

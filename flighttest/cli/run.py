@@ -85,8 +85,10 @@ def run(args) -> int:
 
     n, failed = len(outcome.records), outcome.failed
     not_demonstrable = sum(r["status"] == "not_demonstrable" for r in outcome.records)
+    not_applicable = sum(r["status"] == "not_applicable" for r in outcome.records)  # not an error
     print(f"{n} points: {len(outcome.computed)} computed, {len(outcome.reused)} reused; "
-          f"{n - len(failed) - not_demonstrable} ok, {not_demonstrable} not demonstrable, {len(failed)} failed")
+          f"{n - len(failed) - not_demonstrable - not_applicable} ok, {not_demonstrable} not demonstrable, "
+          + (f"{not_applicable} not applicable, " if not_applicable else "") + f"{len(failed)} failed")
     print(f"results: {outcome.run.path / 'results.csv'}")
     if rerun_log is not None:
         print(f"time histories: {rerun_log} (flighttest view {outcome.run.path})")

@@ -3,17 +3,19 @@
 numba's on-disk cache checks only the timestamp of the file that defines each function, but a
 compiled function carries copies of the compiled functions it calls from other files. Change
 ``forces.py`` and the cached ``simulate._integrate`` would go on running the old forces. Keying
-the cache folder by a hash of every source file of this package makes any change compile afresh.
+the cache folder by a hash of every source file of this package makes any change compile afresh
+(:func:`flighttest.sources.source_digest`, the digest that also keys the stored points of ``--resume``).
 """
 
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import os
 from pathlib import Path
 
 import numba
+
+from ..sources import source_digest
 
 __all__ = ["source_keyed_cache", "cache_dir"]
 
@@ -22,11 +24,9 @@ _PACKAGE = Path(__file__).resolve().parent
 
 def cache_dir() -> Path:
     """Cache folder for the current sources: ``$XDG_CACHE_HOME/flighttest/numba-<hash>``."""
-    digest = hashlib.sha256(numba.__version__.encode())
-    for path in sorted(_PACKAGE.glob("*.py")):
-        digest.update(path.name.encode() + b"\0" + path.read_bytes())
+    digest = source_digest(_PACKAGE.glob("*.py"), _PACKAGE, salt=numba.__version__)
     root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    return root / "flighttest" / f"numba-{digest.hexdigest()[:16]}"
+    return root / "flighttest" / f"numba-{digest[:16]}"
 
 
 @contextlib.contextmanager

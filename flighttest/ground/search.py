@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 from ..atmosphere import tas_to_cas
 from ..conditions import GroundConditions
-from ..critical_engine import engines_to_evaluate, most_adverse
+from ..critical_engine import NO_MOMENT_REASON, engines_to_evaluate, gives_asymmetric_moment, most_adverse
 from ..results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, build_model
 from .simulate import DT, run_model
@@ -32,7 +32,12 @@ from .simulate import DT, run_model
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
-__all__ = ["find_vmcg", "search_model"]
+__all__ = ["find_vmcg", "search_model", "below_floor", "BELOW_FLOOR_REASON"]
+
+#: The reason of an ``ok`` result controllable down to the lowest speed searched (its V_mcg is
+#: that speed, and the true V_MCG is at or below it: :func:`below_floor`).
+BELOW_FLOOR_REASON = ("controllable down to the lowest speed searched ({V:.2f} m/s): V_MCG is at or below it, "
+                      "not bracketed")
 
 
 def find_vmcg(
@@ -67,8 +72,18 @@ def find_vmcg(
     Returns
     -------
     VmcgResult
-        V_mcg (CAS [m/s]) or ``not_demonstrable``, the search log and the governing run.
+        V_mcg (CAS [m/s]) or ``not_demonstrable``, the search log and the governing run;
+        ``not_applicable`` (no runs) when a named failed engine is on the plane of symmetry and its
+        failure gives no asymmetric moment. An ``ok`` result whose every run recovered is
+        controllable down to the lowest speed searched: its V_mcg is that speed, an upper bound
+        (:func:`below_floor`).
     """
+    if conditions.failed_engine != "critical":
+        engine = next((e for e in aircraft.engines if e.name == conditions.failed_engine), None)
+        if engine is not None and not gives_asymmetric_moment(engine):
+            return VmcgResult("not_applicable", None, engine.name, conditions.deviation_limit, None, math.inf, None,
+                              (), None, reason=NO_MOMENT_REASON.format(name=engine.name, lateral=engine.lateral),
+                              tolerance=tolerance)
     results = [
         search_model(build_model(aircraft, conditions, aircraft.engines[i].name), conditions, tolerance=tolerance,
                      scan_step=scan_step, keep_histories=keep_histories, dt=dt)
@@ -141,7 +156,8 @@ def search_model(
                           reason=reason, tolerance=tolerance)
 
     # Lower edge of the window: bisect between the highest failing and the lowest passing speed.
-    reason = "" if lower_fail else f"control demonstrated down to the lowest speed searched ({V_min:g} m/s)"
+    # Without a failure below the lowest pass, V_MCG is not bracketed: at or below the floor.
+    reason = "" if lower_fail else BELOW_FLOOR_REASON.format(V=lowest_pass.summary.V_ef)
     lo = lower_fail.summary.V_ef if lower_fail else lowest_pass.summary.V_ef
     while lowest_pass.summary.V_ef - lo > tolerance:
         run = simulate(0.5 * (lo + lowest_pass.summary.V_ef))
@@ -155,6 +171,13 @@ def search_model(
         keep_history=True)
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
                       best, window, tuple(runs), governing, reason=reason, tolerance=tolerance)
+
+
+def below_floor(result: VmcgResult) -> bool:
+    """Whether an ``ok`` result is controllable down to the lowest speed searched (no run below its
+    V_mcg failed, so V_mcg is an upper bound: the report reads "at or below")."""
+    return result.status == "ok" and not any(
+        r.summary.V_ef < result.V_mcg and r.summary.outcome != "recovered" for r in result.runs)  # as columns.vmcg_below_floor
 
 
 def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections import defaultdict
 from pathlib import Path
 
-from ..columns import display
+from ..columns import display, vmcg_below_floor
 from ..constants import DEVIATION_LIMIT
 from ..units import KNOT
 from .conditions import LIST_ALL_MAX, conditions_row, configuration, in_unit, point_conditions, result
@@ -45,7 +45,9 @@ def governing_points(records: list[dict]) -> dict[tuple, dict]:
 
     A configuration is a set of equal conditions apart from weight, CG and failed engine. Its
     governing point is the one with the highest V_MCG; a point that did not demonstrate control
-    governs over any that did (its configuration has no V_MCG).
+    governs over any that did (its configuration has no V_MCG). A ``not_applicable`` point (an
+    engine failure without asymmetric moment) has no V_MCG to give and governs only a configuration
+    of nothing else.
 
     Parameters
     ----------
@@ -62,11 +64,14 @@ def governing_points(records: list[dict]) -> dict[tuple, dict]:
         groups[_configuration(record)].append(record)
     out = {}
     for key, group in groups.items():
-        failed = [r for r in group if r["status"] != "ok"]
+        failed = [r for r in group if r["status"] not in ("ok", "not_applicable")]
+        speeds = [r for r in group if r["status"] == "ok"]
         if failed:
             top = failed[0]
+        elif speeds:
+            top = max(speeds, key=lambda r: r["vmcg"]["V_mcg"])
         else:
-            top = max(group, key=lambda r: r["vmcg"]["V_mcg"])
+            top = group[0]
         out[key] = {
             "point_id": top["point_id"],
             "status": top["status"],
@@ -84,7 +89,12 @@ def status_text(record: dict) -> str:
     vmcg = record.get("vmcg") or {}
     if record["status"] == "not_demonstrable":
         return vmcg.get("reason") or "control not demonstrable"
+    if record["status"] == "not_applicable":
+        return "not applicable: " + (vmcg.get("reason") or "the engine failure gives no asymmetric moment")
     d_max, limit = vmcg.get("d_max"), vmcg.get("deviation_limit", DEVIATION_LIMIT)
+    if vmcg_below_floor(vmcg):
+        return (f"V_MCG at or below {vmcg['V_mcg']:.2f} m/s: controllable down to the lowest engine-failure speed "
+                f"searched, the lower edge was not found")
     if d_max is None:
         return "demonstrated"
     return f"demonstrated: d_max {d_max:.2f} m ≤ {limit:g} m"
@@ -104,6 +114,7 @@ def _table1_row(record: dict, columns: list[dict]) -> dict:
         "t_pd_s": record["conditions"].get("t_pd_s"),
         "status": record["status"],
         "status_text": status_text(record),
+        "below_floor": bool(vmcg_below_floor(vmcg)),
         "dynamic_mps": V_dyn,
         "dynamic_kt": dynamic_kt,
         "d_max_m": vmcg.get("d_max") if V_dyn is not None else None,
@@ -172,6 +183,7 @@ def _detail(record: dict, out: Path, why: str) -> dict:
         "why": why,
         "status": record["status"],
         "status_text": status_text(record),
+        "below_floor": bool(vmcg_below_floor(vmcg)),
         "conditions": point_conditions(record),
         "t_pd_s": record["conditions"].get("t_pd_s"),
         "failed_engine": vmcg.get("failed_engine") or record["conditions"].get("failed_engine"),
@@ -200,13 +212,13 @@ def _select_details(vmcg_records: list[dict], governing: dict) -> tuple[list[tup
 
     A small campaign shows every point. A larger one shows, within :data:`DETAIL_MAX` pages, the
     configurations without a V_MCG (one point each, at most half the pages) and the governing
-    points with the highest V_MCG (those set V_EF under 25.107(e)).
+    points with the highest V_MCG (those bound V_EF, which 25.107(a)(1) keeps at or above V_MCG).
     """
     if len(vmcg_records) <= DETAIL_ALL_MAX:
         return [(r, "every point of a small campaign") for r in vmcg_records], 0
     by_id = {r["point_id"]: r for r in vmcg_records}
     ok = sorted((g for g in governing.values() if g["status"] == "ok"), key=lambda g: -g["vmcg_mps"])
-    failed = [g for g in governing.values() if g["status"] != "ok"]
+    failed = [g for g in governing.values() if g["status"] not in ("ok", "not_applicable")]
     n_failed = min(len(failed), max(DETAIL_MAX // 2, DETAIL_MAX - len(ok)))
     chosen = [(by_id[g["point_id"]], "a configuration that did not demonstrate control") for g in failed[:n_failed]]
     chosen += [(by_id[g["point_id"]], f"governing point of its configuration (V_MCG rank {i + 1} of {len(ok)})")
@@ -241,6 +253,7 @@ def matrix(vmcg_records: list[dict], columns: list[dict], governing: dict) -> di
     points = []
     for r in vmcg_records:
         points.append({"status": r["status"], "vmcg_kt": result("vmcg_kt", r) if r["status"] == "ok" else None,
+                       "below_floor": bool(vmcg_below_floor(r.get("vmcg"))),
                        **{k: display(k, r["conditions"].get(k)) for k in factors}})
     col_factor = "t_pd_s" if "t_pd_s" in factors else factors[-1]
     row_factors = [k for k in ("weight_kg", "cg_mac_percent") if k in factors and k != col_factor]
@@ -251,7 +264,8 @@ def matrix(vmcg_records: list[dict], columns: list[dict], governing: dict) -> di
         gkey = tuple(display(k, r["conditions"].get(k)) for k in group_factors)
         rkey = tuple(p[k] for k in row_factors)
         table = pivots.setdefault(gkey, {})
-        table.setdefault(rkey, {})[p[col_factor]] = {"vmcg_kt": p["vmcg_kt"], "status": p["status"]}
+        table.setdefault(rkey, {})[p[col_factor]] = {"vmcg_kt": p["vmcg_kt"], "status": p["status"],
+                                                     "below_floor": p["below_floor"]}
     tables = []
     for gkey in sorted(pivots, key=lambda k: [str(x) if isinstance(x, str) else x for x in k]):
         rows = [{"keys": list(rkey), "cells": [pivots[gkey][rkey].get(v) for v in col_values]}
@@ -263,6 +277,7 @@ def matrix(vmcg_records: list[dict], columns: list[dict], governing: dict) -> di
         r = by_id[g["point_id"]]
         governing_rows.append({
             "point_id": g["point_id"], "status": g["status"], "vmcg_kt": result("vmcg_kt", r),
+            "below_floor": bool(vmcg_below_floor(r.get("vmcg"))),
             "vmcg_mps": g["vmcg_mps"], "conditions": conditions_row(r, columns), "n_points": g["n_points"],
             "n_failed": g["n_failed"],
         })

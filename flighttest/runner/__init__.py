@@ -14,7 +14,7 @@ log part). With a remote Dask scheduler the output folder must therefore be on a
 the workers see. A point whose physics raises is stored with ``status: error`` and its message;
 the other points go on.
 
-``resume=True`` reuses every stored point whose input hash (conditions, aircraft data,
+``resume=True`` reuses every stored point whose input hash (conditions, aircraft data, physics source,
 flighttest version) matches and whose status is not ``error``.
 
 Modules: :mod:`~flighttest.runner.executors` (where batches run), :mod:`~flighttest.runner.batches`

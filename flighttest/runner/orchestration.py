@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
-from .. import __version__
+from .. import __version__, sources
 from ..campaign import Campaign
 from ..evaluate import evaluate_point
 from ..store import RunDirectory
@@ -147,6 +147,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
             "aircraft": {"path": str(campaign.aircraft_path), "sha256": campaign.aircraft_sha256,
                          "name": campaign.aircraft.name},
             "versions": _versions(),
+            "physics_sha256": sources.physics_digest(),  # the code the input hashes key on
             "input_hashes": {p.point_id: p.input_hash for p in campaign.points},  # campaign order
             "runs": list((previous or {}).get("runs", [])),
         }

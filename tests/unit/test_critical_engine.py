@@ -1,5 +1,6 @@
 """The critical-engine policy (flighttest.critical_engine) on plain engine data."""
 
+import math
 from typing import NamedTuple
 
 import pytest
@@ -8,6 +9,7 @@ from flighttest.critical_engine import (
     engine_for_single_case,
     engine_index,
     engines_to_evaluate,
+    gives_asymmetric_moment,
     mirror_symmetric,
     most_adverse,
     outboard_engines,
@@ -62,4 +64,12 @@ def test_the_most_adverse_result_governs():
     assert most_adverse([Result(40.0), Result(None, 12.0)], speed) == Result(None, 12.0)
     failed = [Result(None, 12.0), Result(None, 10.0)]
     assert most_adverse(failed, speed) == failed[0]
-    assert most_adverse(failed, speed, closeness=lambda r: r.best_d_max) == failed[1]
+    # The worse of two failures governs: the larger best d_max (inf: never parallel again).
+    assert most_adverse(failed, speed, closeness=lambda r: r.best_d_max) == failed[0]
+    assert most_adverse([Result(None, 12.0), Result(None, math.inf)], speed,
+                        closeness=lambda r: r.best_d_max) == Result(None, math.inf)
+
+
+def test_an_engine_on_the_plane_of_symmetry_gives_no_asymmetric_moment():
+    assert all(gives_asymmetric_moment(e) for e in FOUR)
+    assert not gives_asymmetric_moment(FOUR[0]._replace(lateral=0.0))

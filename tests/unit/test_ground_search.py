@@ -114,3 +114,43 @@ def test_headwind_is_favourable_and_tailwind_adverse(aircraft):
     head = find_vmcg(aircraft, replace(cond(1.5), wind_speed=5.0, wind_from=0.0)).V_mcg
     tail = find_vmcg(aircraft, replace(cond(1.5), wind_speed=2.5, wind_from=math.pi)).V_mcg
     assert head < calm - 0.3 < calm + 0.3 < tail
+
+
+def test_controllable_down_to_the_floor_is_flagged_not_bracketed(aircraft):
+    # V_MCG is about 34 m/s at t_pd = 1.5 s; with the floor at 40 m/s every speed searched recovers.
+    from flighttest.ground.search import below_floor, search_model
+
+    conditions = cond(1.5)
+    result = search_model(build_model(aircraft, conditions, "right_outboard"), conditions, V_min=40.0)
+    assert result.status == "ok" and below_floor(result)
+    assert result.V_mcg == min(r.summary.V_ef for r in result.runs) >= 40.0
+    assert "at or below" in result.reason
+    from flighttest.columns import vmcg_below_floor
+    assert vmcg_below_floor(result.to_dict()) is True
+    # A bracketed V_MCG is not flagged.
+    bracketed = find_vmcg(aircraft, conditions)
+    assert bracketed.status == "ok" and not below_floor(bracketed) and bracketed.reason == ""
+    assert vmcg_below_floor(bracketed.to_dict()) is False
+
+
+def test_a_centre_engine_failure_is_not_applicable(aircraft):
+    # A three-engine airplane: the outboard engines and a centre one on the plane of symmetry.
+    left, _, centre, right = aircraft.engines
+    trijet = aircraft.model_copy(update={"engines": [left, centre.model_copy(update={"name": "centre", "lateral": 0.0}),
+                                                     right]})
+    result = find_vmcg(trijet, replace(cond(1.5), failed_engine="centre"))
+    assert result.status == "not_applicable" and result.V_mcg is None and result.runs == ()
+    assert "no asymmetric thrust moment" in result.reason and result.failed_engine == "centre"
+    assert find_vmcg(trijet, replace(cond(1.5), failed_engine="critical")).status == "ok"  # an outboard engine
+
+
+def test_critical_with_both_sides_not_demonstrable_reports_the_worse_side(aircraft):
+    # t_pd = 2.3 s closes the window on both sides; a crosswind from the right makes the right
+    # failure the worse (best d_max 10.27 m against 10.22 m on the left).
+    wind = dict(t_pd=2.3, wind_speed=3.0, wind_from=math.pi / 2)
+    left = find_vmcg(aircraft, replace(cond(1.5), failed_engine="left_outboard", **wind))
+    right = find_vmcg(aircraft, replace(cond(1.5), failed_engine="right_outboard", **wind))
+    critical = find_vmcg(aircraft, replace(cond(1.5), failed_engine="critical", **wind))
+    assert left.status == right.status == critical.status == "not_demonstrable"
+    assert right.best_d_max > left.best_d_max
+    assert critical.failed_engine == "right_outboard" and critical.best_d_max == right.best_d_max

@@ -45,7 +45,7 @@ def test_criteria_give_limits_and_the_governing_vef(context):
     assert c["deviation_limits_ft"][0] == pytest.approx(9.0 / FOOT)
     assert c["pedal_force_N"] == 667.0 and c["pedal_force_lbf"] == pytest.approx(149.95, abs=0.01)
     assert c["banks_deg"] == [5.0] and c["vsr_factor"] == 1.13
-    assert c["vef_min_mps"] == 50.1  # 25.107(e): V_EF >= the highest V_MCG
+    assert c["vef_min_mps"] == 50.1  # 25.107(a)(1): V_EF >= the highest V_MCG
 
 
 def test_cover_carries_title_aircraft_version_and_input_hashes(context):
@@ -168,3 +168,30 @@ def test_missing_or_invalid_run_directory_is_an_input_error(tmp_path):
     (tmp_path / "points" / "x.json").write_text(json.dumps({"point_id": "x"}))
     with pytest.raises(InputError, match="lacks kind, status"):
         read_run(tmp_path)
+
+
+def test_a_vmcg_controllable_down_to_the_floor_reads_at_or_below():
+    from flighttest.columns import result_row
+    from flighttest.report.vmcg import status_text
+
+    record = fx._vmcg_record(1.0, 30.0)  # every run of the search at or above 30 m/s recovered
+    record["vmcg"]["runs"] = [r for r in record["vmcg"]["runs"] if r["V_ef"] >= 30.0]
+    assert status_text(record).startswith("V_MCG at or below 30.00 m/s")
+    assert result_row(record)["vmcg_below_floor"] is True
+    bracketed = fx._vmcg_record(1.0, 34.0)  # runs below 34 m/s exceeded the limit
+    assert status_text(bracketed).startswith("demonstrated") and result_row(bracketed)["vmcg_below_floor"] is False
+
+
+def test_a_not_applicable_point_is_no_failure_and_governs_nothing():
+    from flighttest.report.vmcg import status_text
+
+    ok = fx._vmcg_record(1.0, 34.0)
+    na = fx._vmcg_record(1.0, None, weight_kg=40e3)
+    na["status"] = na["vmcg"]["status"] = "not_applicable"
+    na["vmcg"]["reason"] = "the failed engine 'centre' is on the plane of symmetry"
+    na["vmcg"]["runs"], na["balance"] = [], None
+    assert status_text(na).startswith("not applicable: the failed engine 'centre'")
+    (top,) = governing_points([ok, na]).values()
+    assert top["point_id"] == ok["point_id"] and top["n_failed"] == 0
+    (alone,) = governing_points([na]).values()
+    assert alone["status"] == "not_applicable"

@@ -79,6 +79,49 @@ def test_local_run_then_resume_computes_nothing_twice(tmp_path):
     assert (tmp_path / "out" / "campaign.yaml").read_bytes() == c.path.read_bytes()
 
 
+def _weights(tmp_path):
+    return campaign(tmp_path, "[400000 lb, 500000 lb, 600000 lb]")  # every point ok
+
+
+def test_resume_recomputes_every_point_when_the_physics_source_changed(tmp_path, monkeypatch):
+    from flighttest import sources
+
+    first = run_campaign(_weights(tmp_path), tmp_path / "out", LocalExecutor(1), evaluate=fake_vmca)
+    assert len(first.computed) == 3 and not first.failed
+    # The same code: every stored point is reused.
+    same = run_campaign(_weights(tmp_path), tmp_path / "out", LocalExecutor(1), evaluate=fake_vmca, resume=True)
+    assert same.reused == sorted(first.computed) and not same.computed
+    # An edited physics file (its digest stands in for the edit; the digest itself is tested below).
+    monkeypatch.setattr(sources, "physics_digest", lambda package=sources.PACKAGE: "edited" + "0" * 58)
+    edited = run_campaign(_weights(tmp_path), tmp_path / "out", LocalExecutor(1), evaluate=fake_vmca, resume=True)
+    assert not edited.reused and sorted(edited.computed) == sorted(first.computed)
+
+
+def test_the_physics_digest_follows_every_physics_file_and_nothing_else(tmp_path):
+    import shutil
+
+    from flighttest import sources
+
+    package = tmp_path / "flighttest"
+    for path in sources.physics_files():
+        target = package / path.relative_to(sources.PACKAGE)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(path, target)
+    (package / "report").mkdir()
+    (package / "report" / "text.py").write_text("TITLE = 'a'\n")
+    before = sources.physics_digest(package)
+    assert before == sources.physics_digest(sources.PACKAGE)  # the digest does not depend on the folder
+    (package / "report" / "text.py").write_text("TITLE = 'b'\n")  # not physics: same digest
+    assert sources.source_digest(sources.physics_files(package), package) == before
+    for name in ("ground/forces.py", "air/vmca.py", "critical_engine.py", "constants.py", "evaluate.py"):
+        path = package / name
+        text = path.read_bytes()
+        path.write_bytes(text + b"\n# edited\n")
+        assert sources.source_digest(sources.physics_files(package), package) != before, name
+        path.write_bytes(text)
+    assert sources.source_digest(sources.physics_files(package), package) == before
+
+
 def test_workers_run_with_one_blas_thread(tmp_path):
     before = os.environ.get("OPENBLAS_NUM_THREADS")
     outcome = run_campaign(campaign(tmp_path, "[500000 lb]"), tmp_path / "out", LocalExecutor(1),
