@@ -134,6 +134,8 @@ COLUMNS: tuple[Column, ...] = (
     Column("deviation_limit_m", "Deviation limit", "m", "m", 2, kinds=("vmcg",),
            of_conditions=lambda c: c.deviation_limit),
     Column("deviation_at", "Deviation at", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.deviation_at),
+    Column("integration_step_s", "Integration step", "s", "s", 3, kinds=("vmcg",),
+           of_conditions=lambda c: c.integration_step),
     Column("bank_deg", "Bank", "deg", "deg", 1, kinds=("vmca",), of_conditions=lambda c: math.degrees(c.bank)),
     Column("thrust_N", "Asymmetric thrust", "N", "kN", 1, to_display=_scale(1000.0), kinds=("vmca",),
            of_conditions=lambda c: c.thrust),

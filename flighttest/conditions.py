@@ -12,7 +12,14 @@ from typing import Literal
 
 from .constants import DEVIATION_LIMIT
 
-__all__ = ["GroundConditions", "AirConditions"]
+__all__ = ["GroundConditions", "AirConditions", "INTEGRATION_STEP", "INTEGRATION_STEP_BOUNDS"]
+
+#: Default time step of the engine-failure integration [s] (HUANG 2011 does not state one; at 0.02 s
+#: V_MCG changes by less than the search tolerance when the step is halved).
+INTEGRATION_STEP = 0.02
+#: Smallest and largest integration step a campaign may set [s]: below 1 ms a search costs minutes;
+#: above 0.05 s the step approaches the pilot's and the engines' time constants.
+INTEGRATION_STEP_BOUNDS = (0.001, 0.05)
 
 
 @dataclass(frozen=True)
@@ -37,6 +44,8 @@ class GroundConditions:
     deviation_limit: float = DEVIATION_LIMIT  #: largest allowed lateral deviation [m]
     #: where the deviation is measured: ``cg`` or ``main_gear`` (the outermost main-gear track)
     deviation_at: Literal["cg", "main_gear"] = "cg"
+    #: time step of the fixed-step integration of every engine-failure run of the point [s]
+    integration_step: float = INTEGRATION_STEP
 
     @property
     def crosswind(self) -> float:

@@ -13,7 +13,7 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from ..atmosphere import isa
-from ..conditions import AirConditions, GroundConditions
+from ..conditions import INTEGRATION_STEP, AirConditions, GroundConditions
 from ..constants import DEVIATION_LIMIT
 from ..errors import Problem
 from ..yamlfile import line_of
@@ -95,5 +95,6 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
         rotation_speed=values.get("rotation_speed", aircraft.takeoff.rotation_speed),
         deviation_limit=values.get("deviation_limit", DEVIATION_LIMIT),
         deviation_at=values.get("deviation_at", "cg"),
+        integration_step=values.get("integration_step", INTEGRATION_STEP),
         **common,
     ), []

@@ -14,6 +14,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
+from ..conditions import INTEGRATION_STEP_BOUNDS
 from ..quantities import QuantitySpec
 from .expansion import expand_range
 
@@ -59,6 +60,8 @@ CONDITION_SPECS: dict[str, Any] = {
                                      expected="a rolling friction coefficient from 0 to 0.2 such as 0.02"),
     "rotation_speed": QuantitySpec("speed", gt=0.0, expected="a positive rotation speed such as '120 kt'"),
     "deviation_limit": QuantitySpec("length", gt=0.0, expected="a positive deviation limit such as '9 m' or '30 ft'"),
+    "integration_step": QuantitySpec("time", ge=INTEGRATION_STEP_BOUNDS[0], le=INTEGRATION_STEP_BOUNDS[1],
+                                     expected="an integration step from 1 ms to 0.05 s such as '0.02 s'"),
     "bank": QuantitySpec("angle", ge=0.0, le=math.radians(30.0),
                          expected="a bank angle toward the live engine from 0 deg to 30 deg such as '5 deg'"),
     "thrust": QuantitySpec("force", gt=0.0, expected="a positive asymmetric thrust such as '200 kN'"),
@@ -71,7 +74,8 @@ CONDITION_SPECS: dict[str, Any] = {
 CONDITION_KINDS: dict[str, frozenset[str]] = {
     **{k: frozenset({"vmcg", "vmca"}) for k in ("weight", "altitude", "temperature", "delta_isa", "failed_engine")},
     **{k: frozenset({"vmcg"}) for k in ("cg", "t_pd", "wind_speed", "wind_from", "rolling_friction",
-                                         "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at")},
+                                         "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at",
+                                         "integration_step")},
     **{k: frozenset({"vmca"}) for k in ("bank", "thrust")},
 }
 

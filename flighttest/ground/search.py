@@ -47,7 +47,7 @@ def find_vmcg(
     tolerance: float = 0.1,
     scan_step: float = 2.0,
     keep_histories: bool = False,
-    dt: float = DT,
+    dt: float | None = None,
 ) -> VmcgResult:
     """Lowest engine-failure speed that demonstrates control on the ground (V_MCG).
 
@@ -66,8 +66,9 @@ def find_vmcg(
         Step of the downward scan [m/s].
     keep_histories : bool
         Keep the time history of every run (for the Rerun log); the governing run always has one.
-    dt : float
-        Integration step [s].
+    dt : float, optional
+        Integration step [s]; default ``conditions.integration_step`` (the campaign key
+        ``integration_step``, 0.02 s unless set).
 
     Returns
     -------
@@ -84,6 +85,7 @@ def find_vmcg(
             return VmcgResult("not_applicable", None, engine.name, conditions.deviation_limit, None, math.inf, None,
                               (), None, reason=NO_MOMENT_REASON.format(name=engine.name, lateral=engine.lateral),
                               tolerance=tolerance)
+    dt = conditions.integration_step if dt is None else dt
     results = [
         search_model(build_model(aircraft, conditions, aircraft.engines[i].name), conditions, tolerance=tolerance,
                      scan_step=scan_step, keep_histories=keep_histories, dt=dt)

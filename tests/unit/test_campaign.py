@@ -202,3 +202,49 @@ def test_bad_references_are_reported(tmp_path):
     """, name="vmca.yaml")
     assert any("points.0.reference: published reference values apply to vmcg points only" in p
                for p in problems(vmca))
+
+
+def test_integration_step_is_a_vmcg_condition_with_a_default_bounds_and_a_column(tmp_path):
+    from flighttest.columns import CONDITIONS, result_row
+
+    c = load_campaign(write(tmp_path, """\
+        defaults: {weight: 54 t}
+        points:
+          - {kind: vmcg}
+          - {kind: vmcg, integration_step: 5 ms}
+        """))
+    default, fine = c.points
+    assert default.conditions.integration_step == 0.02 and fine.conditions.integration_step == pytest.approx(0.005)
+    assert default.point_id != fine.point_id  # a condition: part of the id and the hash
+    assert default.conditions_record()["integration_step_s"] == 0.02
+    assert "integration_step_s" in [col.name for col in CONDITIONS]
+    assert result_row({"point_id": "p", "kind": "vmcg", "status": "ok",
+                       "conditions": fine.conditions_record()})["integration_step_s"] == pytest.approx(0.005)
+    bad = problems(write(tmp_path, """\
+        defaults: {weight: 54 t}
+        points:
+          - {kind: vmcg, integration_step: 0.5 ms}
+          - {kind: vmcg, integration_step: 0.1 s}
+        """, name="bad.yaml"))
+    assert sum("integration step from 1 ms to 0.05 s" in p for p in bad) == 2
+    wrong_kind = problems(write(tmp_path, """        points:
+          - {kind: vmca, weight: 54 t, integration_step: 0.01 s}
+        """, aircraft=B747, name="vmca.yaml"))
+    assert any("integration_step applies to vmcg points only" in p for p in wrong_kind)
+
+
+def test_the_integration_step_reaches_every_run_of_the_search(monkeypatch):
+    from flighttest import load_aircraft
+    from flighttest.ground import find_vmcg, search
+
+    steps = []
+    real = search.run_model
+
+    def recording(model, V, *, dt, **kwargs):
+        steps.append(dt)
+        return real(model, V, dt=dt, **kwargs)
+
+    monkeypatch.setattr(search, "run_model", recording)
+    result = find_vmcg(load_aircraft(HUANG), GroundConditions(mass=54e3, cg=0.25, t_pd=1.5,
+                                                                failed_engine="right_outboard", integration_step=0.01))
+    assert result.status == "ok" and steps and set(steps) == {0.01}
