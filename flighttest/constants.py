@@ -19,9 +19,10 @@ LAPSE_TROPOSPHERE = -0.0065
 H_TROPOPAUSE = 11000.0
 #: Speed of sound at sea level, ISA [m/s] (sqrt(GAMMA_AIR R_AIR T0_ISA)).
 A0_ISA = (GAMMA_AIR * R_AIR * T0_ISA) ** 0.5
-#: Pedal force limit of CS/FAR 25.149(d) and (e) [N] (150 lbf).
+#: Pedal force limit of CS/FAR 25.149(d) and (e) [N] (150 lbf = 667.2 N, rounded).
 PEDAL_FORCE_LIMIT = 667.0
-#: Lateral deviation limit of CS/FAR 25.149(e) [m] (30 ft = 9.144 m; the paper and CS-25 use 9 m).
+#: Default lateral deviation limit [m]: 9 m, the value HUANG 2011 uses. CS/FAR 25.149(e) itself says
+#: 30 ft (9.144 m); set ``deviation_limit: 30 ft`` in a campaign to apply the rule's value exactly.
 DEVIATION_LIMIT = 9.0
 #: Largest V_MC allowed by CS/FAR 25.149(c), as a multiple of the reference stall speed V_SR [-].
 VMC_TO_VSR_LIMIT = 1.13

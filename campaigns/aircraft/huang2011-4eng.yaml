@@ -4,9 +4,15 @@
 # Provenance of each value, in its comment:
 #   [published]  published An-12 / Y-8 data (Jane's All the World's Aircraft; manufacturer data)
 #   [estimated]  estimated for this class (three-view drawings, handbook values)
-#   [calibrated] fitted by tools/calibrate_huang2011.py so that the model reproduces the paper's
-#                Table 1 (V_MCG 34.0 / 39.8 / 50.1 m/s at t_pd 1 / 1.5 / 2 s, none at 2.5 s,
-#                balance 42.2 m/s with beta_k 4.3 deg). The paper gives none of its data.
+#   [calibrated] fitted so that the model reproduces the paper's Table 1 (V_MCG 34.0 / 39.8 /
+#                50.1 m/s at t_pd 1 / 1.5 / 2 s, none at 2.5 s, balance 42.2 m/s with beta_k
+#                4.3 deg). The paper gives none of its data. tools/calibrate_huang2011.py fits
+#                spool_down_time_constant, rudder_time_constant, C_n_beta, speed_lapse and
+#                rotation_speed by least squares and solves C_n_dr from the balance; the other
+#                [calibrated] values (yaw_inertia, static_thrust, C_Y_beta, C_Y_dr) it holds fixed.
+#                Residuals: -0.02 / +0.06 / +0.01 m/s, best d_max 12.97 m at 2.5 s, balance
+#                +0.002 m/s, beta_k +0.006 deg. Table 1 is therefore a calibration of this file,
+#                not a validation (README, Validation and calibration).
 format: flighttest-aircraft/1
 name: HUANG 2011 example four-engine turboprop (An-12 / Y-8 class)
 description: >
@@ -31,7 +37,7 @@ gear:
   main_track: "4.92 m"               # [published]
   rolling_friction: 0.02             # [estimated] dry concrete
   nose_wheel: fixed                  # HUANG 2011 section 6 step 2
-  tire:                              # [estimated] JSBSim default curve (REGULATIONS.md), peak friction 0.8
+  tire:                              # [estimated] JSBSim's default tire curve, peak friction 0.8 (docs/tire_curve.md)
     slip: ["0 deg", "1 deg", "2 deg", "3 deg", "4 deg", "6 deg", "8 deg", "10 deg", "12 deg", "15 deg", "20 deg"]
     K: ["0.1340 1/deg", "0.1334 1/deg", "0.1307 1/deg", "0.1263 1/deg", "0.1206 1/deg", "0.1069 1/deg",
         "0.0923 1/deg", "0.0786 1/deg", "0.0667 1/deg", "0.0524 1/deg", "0.0364 1/deg"]

@@ -42,9 +42,11 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
 ``thrust``          asymmetric thrust ("200 kN"); default: from the propulsion data    [vmca]
 ==================  ==========================================================================
 
-An explicit V_MCG point may also carry ``reference: {source, vmcg, vmcg_balance, beta_k_balance}``:
+An explicit V_MCG point may also carry ``reference: {source, role, vmcg, vmcg_balance, beta_k_balance}``:
 published values ("34.0 m/s" or ``not_demonstrable``, "42.2 m/s", "4.3 deg") that the report
-shows beside the results. They are not conditions and change neither the id nor the hash.
+shows beside the results; ``role`` says whether the aircraft data were fitted to them
+(``calibration``), are independent of them (``validation``) or neither is stated (``comparison``,
+the default). They are not conditions and change neither the id nor the hash.
 
 A point gets a readable ``label`` (its own, or built from the values that vary) and a stable
 ``point_id``: its kind and a short hash of its resolved SI conditions, so the same conditions give

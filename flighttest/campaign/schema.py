@@ -137,6 +137,10 @@ class Reference(_Model):
     never sees them; they are not part of the point's id or input hash)."""
 
     source: Annotated[str, Field(min_length=1)]  #: citation, e.g. "HUANG 2011, Table 1"
+    #: what the published values are to this aircraft file: ``calibration`` (its data were fitted to
+    #: them, so agreement is a fit residual), ``validation`` (independent of the fit) or
+    #: ``comparison`` (neither stated)
+    role: Literal["calibration", "validation", "comparison"] = "comparison"
     vmcg: _SpeedOrNone | None = None  #: dynamic V_MCG, CAS [m/s], or ``not_demonstrable``
     vmcg_balance: _Speed | None = None  #: balance-method V_MCG, CAS [m/s]
     beta_k_balance: _Sideslip | None = None  #: |beta_k| at the balance [rad]
@@ -145,6 +149,7 @@ class Reference(_Model):
         """Plain data with the unit in each name (speeds m/s, angle deg)."""
         return {
             "source": self.source,
+            "role": self.role,
             "vmcg_mps": self.vmcg if isinstance(self.vmcg, float) else None,
             "vmcg_not_demonstrable": self.vmcg == "not_demonstrable",
             "vmcg_balance_mps": self.vmcg_balance,

@@ -28,7 +28,7 @@ _DEFAULT_BANK_DEG = 5.0  # 25.149(b): at most 5 deg toward the live engines
 
 
 def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dict) -> dict:
-    """The limits the report checks against and the V_EF the V_MCG results ask for (25.107(e))."""
+    """The limits the report checks against and the V_EF the V_MCG results ask for (25.107(a)(1): V_EF >= V_MCG)."""
     limits = sorted({r["conditions"].get("deviation_limit_m", (r.get("vmcg") or {}).get("deviation_limit", DEVIATION_LIMIT))
                      for r in vmcg_records} or {DEVIATION_LIMIT})
     banks = sorted({r["conditions"]["bank_deg"] for r in vmca_records if r["conditions"].get("bank_deg") is not None})

@@ -119,7 +119,7 @@ def plot_lateral_deviation(history, deviation_limit: float = 9.0, ax=None):
     history : pandas.DataFrame
         ``TimeHistory.to_frame()`` of one run (``x_m``, ``y_m``, optionally ``y_main_gear_m``).
     deviation_limit : float
-        The limit of 25.149(e) used [m] (9 m; 30 ft is 9.14 m).
+        The limit of 25.149(e) used [m] (default 9 m, as HUANG 2011; 25.149(e) says 30 ft = 9.144 m).
     ax : matplotlib.axes.Axes, optional
         Axes to draw on.
 

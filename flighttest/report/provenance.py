@@ -57,11 +57,13 @@ def aircraft(out: Path) -> dict:
     -------
     dict
         ``stored``, ``name``, ``description``, ``rows`` (``section``, ``name``, ``given``, ``si``,
-        ``unit``) and ``problem`` (why the file could not be read as an aircraft, or ``""``).
+        ``unit``), ``nose_wheel_load`` (the fraction of the wheel load the pilot's elevator holds on
+        the nose gear, or None) and ``problem`` (why the file could not be read as an aircraft, or ``""``).
     """
     path = out / "aircraft.yaml"
     if not path.is_file():
-        return {"stored": False, "name": None, "description": "", "rows": [], "problem": "no aircraft.yaml in the run directory"}
+        return {"stored": False, "name": None, "description": "", "rows": [], "nose_wheel_load": None,
+                "problem": "no aircraft.yaml in the run directory"}
     raw = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     try:
         model = load_aircraft(path).model_dump()
@@ -84,7 +86,7 @@ def aircraft(out: Path) -> dict:
         section, _, name = key.partition(".")
         rows.append({"section": section, "name": name or section, "given": given, "si": si, "unit": unit})
     return {"stored": True, "name": raw.get("name"), "description": raw.get("description", ""), "rows": rows,
-            "problem": problem}
+            "nose_wheel_load": used.get("takeoff.nose_wheel_load"), "problem": problem}
 
 
 def campaign_title(out: Path, manifest: dict) -> str:

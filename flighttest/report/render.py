@@ -48,12 +48,21 @@ _CHECKOUT_TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 def shipped_templates() -> jinja2.BaseLoader:
     """The loader of the templates that ship with flighttest.
 
-    From the package :data:`TEMPLATES_PACKAGE` when flighttest is installed (a wheel, or an
-    editable install), else from ``templates/`` of the source checkout flighttest is imported from.
+    From ``templates/`` of the source checkout flighttest is imported from, when it is imported from
+    one (so that the code and its templates come from the same tree, even when another checkout is
+    the editable install); else from the package :data:`TEMPLATES_PACKAGE` (a wheel).
     """
+    if _from_checkout():
+        return jinja2.FileSystemLoader(_CHECKOUT_TEMPLATES)
     if importlib.util.find_spec(TEMPLATES_PACKAGE) is not None:
         return jinja2.PackageLoader(TEMPLATES_PACKAGE, ".")
     return jinja2.FileSystemLoader(_CHECKOUT_TEMPLATES)
+
+
+def _from_checkout() -> bool:
+    """Whether flighttest is imported from a source tree (its pyproject.toml and templates/ beside it)."""
+    root = _CHECKOUT_TEMPLATES.parent
+    return (root / "pyproject.toml").is_file() and (_CHECKOUT_TEMPLATES / "report.html.j2").is_file()
 
 
 def template_loader(templates: str | Path | None = None) -> jinja2.BaseLoader:

@@ -139,6 +139,7 @@ def _reference_row(record: dict, V_dyn: float | None, V_bal: float | None) -> di
     beta_deg = abs(beta_k_deg) if beta_k_deg is not None and V_bal is not None else None
     return {
         "source": ref["source"],
+        "role": ref.get("role", "comparison"),
         "dynamic_mps": ref.get("vmcg_mps"),
         "not_demonstrable": ref.get("vmcg_not_demonstrable", False),
         "dynamic_diff_mps": _diff(V_dyn, ref.get("vmcg_mps")),

@@ -1,8 +1,10 @@
 """The main job end to end on the paper's Table 1: `flighttest run` with the report (HTML and PDF,
-with an organisation's own cover page) and the Rerun log, then what a user reads from each output
-(HUANG 2011, Table 1)."""
+with an organisation's own cover page) and the Rerun log, then what a user reads from each output.
+Table 1 of HUANG 2011 is the calibration target of the example aircraft (tests/regression/)."""
 
 import re
+import shutil
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pandas as pd
@@ -14,7 +16,8 @@ from flighttest.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 CAMPAIGN = ROOT / "campaigns" / "huang2011-table1.yaml"
-PAPER = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1}  # Table 1, dynamic V_MCG [m/s]
+PAPER = {1.0: 34.0, 1.5: 39.8, 2.0: 50.1}  # Table 1, dynamic V_MCG [m/s]: calibration targets
+SEARCH_TOLERANCE = 0.1  # [m/s]
 ORG_LINE = "Test plan TP-0420, ACME Flight Test"
 
 
@@ -31,24 +34,85 @@ def run(tmp_path_factory):
     return out
 
 
-def test_results_reproduce_table1(run):
+class _Cells(HTMLParser):
+    """Text of every ``<td>`` of the given class, in document order."""
+
+    def __init__(self, css_class: str):
+        super().__init__()
+        self.css_class, self.cells, self._open = css_class, [], False
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "td" and self.css_class in (dict(attrs).get("class") or "").split():
+            self._open = True
+            self.cells.append("")
+
+    def handle_endtag(self, tag):
+        if tag == "td":
+            self._open = False
+
+    def handle_data(self, data):
+        if self._open:
+            self.cells[-1] += data.strip()
+
+
+def cells(html: str, css_class: str) -> list[str]:
+    parser = _Cells(css_class)
+    parser.feed(html)
+    return parser.cells
+
+
+def assert_report_shows_the_results(run_dir: Path) -> None:
+    """The computed V_MCG cells of the report are results.csv's numbers, row for row (t_pd order)."""
+    results = pd.read_csv(run_dir / "results.csv").sort_values("t_pd_s")
+    html = (run_dir / "report.html").read_text(encoding="utf-8")
+    expected = ["—" if pd.isna(v) else f"{v:.1f}" for v in results["vmcg_mps"]]
+    assert cells(html, "computed-vmcg-mps") == expected
+    assert cells(html, "computed-vmcg-kt") == ["—" if pd.isna(v) else f"{v:.1f}" for v in results["vmcg_kt"]]
+    assert cells(html, "computed-vmcg-ref-mps") == ["none" if pd.isna(v) else f"{v:.2f}" for v in results["vmcg_mps"]]
+
+
+def test_results_reproduce_the_table1_calibration(run):
     results = pd.read_csv(run / "results.csv").set_index("t_pd_s")
     for t_pd, paper in PAPER.items():
         assert results.loc[t_pd, "status"] == "ok"
-        assert results.loc[t_pd, "vmcg_mps"] == pytest.approx(paper, abs=0.5 if t_pd < 2 else 1.0)
+        assert results.loc[t_pd, "vmcg_mps"] == pytest.approx(paper, abs=SEARCH_TOLERANCE)
     assert results.loc[2.5, "status"] == "not_demonstrable"
-    assert (results["vmcg_balance_mps"] - 42.2).abs().max() < 0.5
-    assert (results["beta_k_balance_deg"].abs() - 4.3).abs().max() < 0.3
+    assert (results["vmcg_balance_mps"] - 42.2).abs().max() < SEARCH_TOLERANCE
+    assert (results["beta_k_balance_deg"].abs() - 4.3).abs().max() < 0.05
+    assert not results["vmcg_below_floor"].fillna(False).astype(bool).any()
+    assert (results["integration_step_s"] == 0.02).all()
 
 
-def test_pdf_report_carries_the_comparison(run):
+def test_report_tables_show_the_computed_numbers_of_results_csv(run):
+    assert_report_shows_the_results(run)
     reader = PdfReader(run / "report.pdf")
     text = "\n".join(page.extract_text() for page in reader.pages)
-    assert len(reader.pages) >= 5
-    for value in ("34.0", "39.9", "50.1", "42.2", "4.3", "not demonstrable", "25.149", "Against the published values", "section 7",
-                  "HUANG 2011,", ORG_LINE):
+    results = pd.read_csv(run / "results.csv")
+    for v in results["vmcg_mps"].dropna():
+        assert f"{v:.2f}" in text, v  # the computed column of the calibration table (the paper prints 1 decimal)
+    for value in ("not demonstrable", "25.149", "Calibration", "section 7", "HUANG 2011,", ORG_LINE):
         assert value in text, value
     assert re.search(r"page 1 of \d+", text)
+
+
+def test_the_report_check_fails_when_the_shown_vmcg_is_shifted(run, tmp_path, monkeypatch):
+    # The report shifted by +1 m/s against results.csv (a test-only fault) must fail the check above.
+    from flighttest.report import render_report, vmcg
+
+    shifted_dir = tmp_path / "shifted"
+    shutil.copytree(run, shifted_dir)
+    real = vmcg._table1_row
+
+    def shifted(record, columns):
+        row = real(record, columns)
+        if row["dynamic_mps"] is not None:
+            row["dynamic_mps"] += 1.0
+        return row
+
+    monkeypatch.setattr(vmcg, "_table1_row", shifted)
+    render_report(shifted_dir, pdf=False)
+    with pytest.raises(AssertionError):
+        assert_report_shows_the_results(shifted_dir)
 
 
 def test_html_report_is_one_self_contained_file(run):

@@ -109,7 +109,7 @@ def test_a_strong_headwind_keeps_every_run_rolling_forward(aircraft):
 def test_headwind_is_favourable_and_tailwind_adverse(aircraft):
     # At a given airspeed a headwind means less ground speed, so the path drifts less far before it
     # is parallel again: V_MCG (an airspeed) falls with headwind, rises with tailwind -- why the
-    # tests are flown in light wind and the results reduced to zero wind (REGULATIONS.md).
+    # tests are flown in light wind (5 kt or less, no tailwind) and the results reduced to zero wind.
     calm = find_vmcg(aircraft, cond(1.5)).V_mcg
     head = find_vmcg(aircraft, replace(cond(1.5), wind_speed=5.0, wind_from=0.0)).V_mcg
     tail = find_vmcg(aircraft, replace(cond(1.5), wind_speed=2.5, wind_from=math.pi)).V_mcg
