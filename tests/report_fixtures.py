@@ -127,7 +127,7 @@ def synthetic_history(V_ef: float, t_pd: float, d_max: float, *, n: int = 400) -
 
 
 def _search_runs(V_mcg: float | None, t_pd: float, limit: float) -> list[dict]:
-    """Run summaries of a search: an upward scan, then a bisection of the lower window edge."""
+    """Run summaries of a synthetic search: a scan over the speeds, then a bisection of the lower window edge."""
     runs = []
     speeds = [30.0 + 2.5 * k for k in range(12)]
     if V_mcg is not None:
