@@ -7,9 +7,10 @@
 #   [calibrated] fitted so that the model reproduces the paper's Table 1 (V_MCG 34.0 / 39.8 /
 #                50.1 m/s at t_pd 1 / 1.5 / 2 s, none at 2.5 s, balance 42.2 m/s with beta_k
 #                4.3 deg). The paper gives none of its data. tools/calibrate_huang2011.py fits
-#                spool_down_time_constant, rudder_time_constant, C_n_beta, speed_lapse and
-#                rotation_speed by least squares and solves C_n_dr from the balance; the other
-#                [calibrated] values (yaw_inertia, static_thrust, C_Y_beta, C_Y_dr) it holds fixed.
+#                five of them by least squares (the engine spool-down and rudder time constants,
+#                the weathercock derivative C_n,beta, the thrust speed lapse and V_R) and solves
+#                the rudder's yawing derivative from the balance V_MCG; the other [calibrated]
+#                values (yaw inertia, static thrust, side-force derivatives) it holds fixed.
 #                Residuals: -0.02 / +0.06 / +0.01 m/s, best d_max 12.97 m at 2.5 s, balance
 #                +0.002 m/s, beta_k +0.006 deg. Table 1 is therefore a calibration of this file,
 #                not a validation (README, Validation and calibration).

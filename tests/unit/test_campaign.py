@@ -177,13 +177,15 @@ def test_published_references_are_carried_but_do_not_change_the_point(tmp_path):
           - kind: vmcg
             weight: 54 t
             t_pd: 2.5 s
-            reference: {source: "HUANG 2011, section 7", vmcg: not_demonstrable}
+            reference: {source: "HUANG 2011, section 7", role: calibration, vmcg: not_demonstrable}
     """, name="ref.yaml")
     (a,), (b, c) = load_campaign(plain).points, load_campaign(referenced).points
     assert a.point_id == b.point_id and a.input_hash == b.input_hash and a.reference is None
-    assert b.reference == {"source": "HUANG 2011, Table 1", "vmcg_mps": 34.0, "vmcg_not_demonstrable": False,
+    assert b.reference == {"source": "HUANG 2011, Table 1", "role": "comparison", "vmcg_mps": 34.0,
+                           "vmcg_not_demonstrable": False,
                            "vmcg_balance_mps": pytest.approx(82 * 1852 / 3600), "beta_k_balance_deg": pytest.approx(4.3)}
     assert c.reference["vmcg_not_demonstrable"] and c.reference["vmcg_mps"] is None
+    assert c.reference["role"] == "calibration"  # the aircraft data were fitted to it (README, calibration)
 
 
 def test_bad_references_are_reported(tmp_path):
