@@ -80,7 +80,9 @@ def test_results_reproduce_the_table1_calibration(run):
     assert (results["vmcg_balance_mps"] - 42.2).abs().max() < SEARCH_TOLERANCE
     assert (results["beta_k_balance_deg"].abs() - 4.3).abs().max() < 0.05
     assert not results["vmcg_below_floor"].fillna(False).astype(bool).any()
-    assert (results["integration_step_s"] == 0.02).all()
+    from flighttest.conditions import INTEGRATION_STEP
+
+    assert (results["integration_step_s"] == INTEGRATION_STEP).all()
 
 
 def test_report_tables_show_the_computed_numbers_of_results_csv(run):

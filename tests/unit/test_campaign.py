@@ -208,6 +208,7 @@ def test_bad_references_are_reported(tmp_path):
 
 def test_integration_step_is_a_vmcg_condition_with_a_default_bounds_and_a_column(tmp_path):
     from flighttest.columns import CONDITIONS, result_row
+    from flighttest.conditions import INTEGRATION_STEP
 
     c = load_campaign(write(tmp_path, """\
         defaults: {weight: 54 t}
@@ -216,9 +217,10 @@ def test_integration_step_is_a_vmcg_condition_with_a_default_bounds_and_a_column
           - {kind: vmcg, integration_step: 5 ms}
         """))
     default, fine = c.points
-    assert default.conditions.integration_step == 0.02 and fine.conditions.integration_step == pytest.approx(0.005)
+    assert default.conditions.integration_step == INTEGRATION_STEP
+    assert fine.conditions.integration_step == pytest.approx(0.005)
     assert default.point_id != fine.point_id  # a condition: part of the id and the hash
-    assert default.conditions_record()["integration_step_s"] == 0.02
+    assert default.conditions_record()["integration_step_s"] == INTEGRATION_STEP
     assert "integration_step_s" in [col.name for col in CONDITIONS]
     assert result_row({"point_id": "p", "kind": "vmcg", "status": "ok",
                        "conditions": fine.conditions_record()})["integration_step_s"] == pytest.approx(0.005)
