@@ -36,18 +36,24 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
 ``rotation_speed``  V_R, CAS ("120 kt"); default: the aircraft's                      [vmcg]
 ``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
 ``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
+``integration_step``  time step of the engine-failure runs, 1 ms to 0.05 s; default  [vmcg]
+                    ``flighttest.conditions.INTEGRATION_STEP`` (0.02 s). Halve it to check
+                    that V_MCG has converged
 ``bank``            bank angle toward the live engine ("5 deg"); default 5 deg        [vmca]
 ``thrust``          asymmetric thrust ("200 kN"); default: from the propulsion data    [vmca]
 ==================  ==========================================================================
 
-An explicit V_MCG point may also carry ``reference: {source, vmcg, vmcg_balance, beta_k_balance}``:
+An explicit V_MCG point may also carry ``reference: {source, role, vmcg, vmcg_balance, beta_k_balance}``:
 published values ("34.0 m/s" or ``not_demonstrable``, "42.2 m/s", "4.3 deg") that the report
-shows beside the results. They are not conditions and change neither the id nor the hash.
+shows beside the results; ``role`` says whether the aircraft data were fitted to them
+(``calibration``), are independent of them (``validation``) or neither is stated (``comparison``,
+the default). They are not conditions and change neither the id nor the hash.
 
 A point gets a readable ``label`` (its own, or built from the values that vary) and a stable
 ``point_id``: its kind and a short hash of its resolved SI conditions, so the same conditions give
 the same id in every campaign and every run. Its ``input_hash`` adds the aircraft data and the
-flighttest version: a stored result is reused on ``--resume`` only when that hash matches.
+flighttest version and a digest of the physics source (:mod:`flighttest.sources`): a stored result
+is reused on ``--resume`` only when that hash matches, so an edited physics file recomputes every point.
 
 Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
 the file, line and field.
