@@ -85,13 +85,12 @@ def _window(i: int) -> Callable[[dict], Any]:
 
 def vmcg_below_floor(vmcg: dict | None) -> bool | None:
     """Whether a stored V_MCG result (``VmcgResult.to_dict()``) is controllable down to the lowest
-    speed its search tried: ``ok`` and no run below its V_mcg failed, so that V_mcg is an upper bound
-    ("at or below"; :func:`flighttest.ground.search.below_floor`). None without a V_mcg."""
-    if not vmcg or vmcg.get("status") != "ok" or vmcg.get("V_mcg") is None:
+    speed its search tried, so that V_mcg is an upper bound ("at or below";
+    :attr:`flighttest.results.VmcgResult.below_floor`). None without a V_mcg, or in a record
+    written before the flag existed."""
+    if not vmcg or vmcg.get("status") != "ok" or vmcg.get("V_mcg") is None or "below_floor" not in vmcg:
         return None
-    if "below_floor" in vmcg:
-        return bool(vmcg["below_floor"])
-    return not any(run["V_ef"] < vmcg["V_mcg"] and run["outcome"] != "recovered" for run in vmcg.get("runs") or ())
+    return bool(vmcg["below_floor"])
 
 
 def _failed_engine(record: dict) -> Any:

@@ -14,9 +14,11 @@ from .constants import DEVIATION_LIMIT
 
 __all__ = ["GroundConditions", "AirConditions", "INTEGRATION_STEP", "INTEGRATION_STEP_BOUNDS"]
 
-#: Default time step of the engine-failure integration [s] (HUANG 2011 does not state one; at 0.02 s
-#: V_MCG changes by less than the search tolerance when the step is halved).
-INTEGRATION_STEP = 0.02
+#: Default time step of the engine-failure integration [s] (HUANG 2011 does not state one): V_MCG
+#: within 0.05 m/s (in practice 0.005 m/s) of a 5 ms step on both example airplanes, since the
+#: surfaces follow their lags exactly and no stiff state is left in the RK4
+#: (tests/unit/test_ground_numerics.py).
+INTEGRATION_STEP = 0.04
 #: Smallest and largest integration step a campaign may set [s]: below 1 ms a search costs minutes;
 #: above 0.05 s the step approaches the pilot's and the engines' time constants.
 INTEGRATION_STEP_BOUNDS = (0.001, 0.05)

@@ -130,7 +130,8 @@ class BalanceResult:
 class VmcgResult:
     """V_MCG of one test point by the dynamic aircraft-pilot simulation."""
 
-    status: Literal["ok", "not_demonstrable"]
+    #: ``not_applicable``: the failed engine gives no asymmetric moment (on the plane of symmetry)
+    status: Literal["ok", "not_demonstrable", "not_applicable"]
     V_mcg: float | None  #: lowest engine-failure speed that demonstrates control, CAS [m/s]
     failed_engine: str  #: the engine that failed (the critical one when asked for)
     deviation_limit: float  #: the limit used [m]
@@ -142,11 +143,19 @@ class VmcgResult:
     reason: str = ""  #: why control was not demonstrable, in words
     tolerance: float = 0.1  #: speed tolerance of the search [m/s]
 
+    @property
+    def below_floor(self) -> bool:
+        """Whether an ``ok`` result is controllable down to the lowest speed searched: no run below
+        its V_mcg failed, so V_mcg is an upper bound (the report reads "at or below")."""
+        return self.status == "ok" and not any(
+            r.summary.V_ef < self.V_mcg and r.summary.outcome != "recovered" for r in self.runs)
+
     def to_dict(self) -> dict:
         """Plain data for JSON (no time histories)."""
         return {
             "status": self.status,
             "V_mcg": self.V_mcg,
+            "below_floor": self.below_floor,
             "failed_engine": self.failed_engine,
             "deviation_limit": self.deviation_limit,
             "d_max": self.d_max,

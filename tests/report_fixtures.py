@@ -166,6 +166,7 @@ def _vmcg_record(t_pd: float, V_mcg: float | None, *, weight_kg: float = 54e3, c
         "reason": "" if ok else "no controllable window: every run below 50 m/s exceeded 9 m and every "
                                 "run above reached V_R before the path was parallel",
         "tolerance": 0.1, "runs": runs, "governing": governing,
+        "below_floor": ok and not any(r["V_ef"] < V_mcg and r["outcome"] != "recovered" for r in runs),
     }
     balance = {"method": "aero_thrust", "status": "ok", "V_mcg": BALANCE_VMCG,
                "beta_k": math.radians(BALANCE_BETA_K_DEG), "delta_r": math.radians(25.0), "reason": ""}

@@ -37,7 +37,7 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
 ``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
 ``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
 ``integration_step``  time step of the engine-failure runs, 1 ms to 0.05 s; default  [vmcg]
-                    ``flighttest.conditions.INTEGRATION_STEP`` (0.02 s). Halve it to check
+                    ``flighttest.conditions.INTEGRATION_STEP`` (0.04 s). Halve it to check
                     that V_MCG has converged
 ``bank``            bank angle toward the live engine ("5 deg"); default 5 deg        [vmca]
 ``thrust``          asymmetric thrust ("200 kN"); default: from the propulsion data    [vmca]

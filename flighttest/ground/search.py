@@ -32,10 +32,10 @@ from .simulate import DT, run_model
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
-__all__ = ["find_vmcg", "search_model", "below_floor", "BELOW_FLOOR_REASON"]
+__all__ = ["find_vmcg", "search_model", "BELOW_FLOOR_REASON"]
 
 #: The reason of an ``ok`` result controllable down to the lowest speed searched (its V_mcg is
-#: that speed, and the true V_MCG is at or below it: :func:`below_floor`).
+#: that speed, and the true V_MCG is at or below it: :attr:`VmcgResult.below_floor`).
 BELOW_FLOOR_REASON = ("controllable down to the lowest speed searched ({V:.2f} m/s): V_MCG is at or below it, "
                       "not bracketed")
 
@@ -68,7 +68,7 @@ def find_vmcg(
         Keep the time history of every run (for the Rerun log); the governing run always has one.
     dt : float, optional
         Integration step [s]; default ``conditions.integration_step`` (the campaign key
-        ``integration_step``, 0.02 s unless set).
+        ``integration_step``, ``conditions.INTEGRATION_STEP`` unless set).
 
     Returns
     -------
@@ -77,7 +77,7 @@ def find_vmcg(
         ``not_applicable`` (no runs) when a named failed engine is on the plane of symmetry and its
         failure gives no asymmetric moment. An ``ok`` result whose every run recovered is
         controllable down to the lowest speed searched: its V_mcg is that speed, an upper bound
-        (:func:`below_floor`).
+        (:attr:`VmcgResult.below_floor`).
     """
     if conditions.failed_engine != "critical":
         engine = next((e for e in aircraft.engines if e.name == conditions.failed_engine), None)
@@ -173,13 +173,6 @@ def search_model(
         keep_history=True)
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
                       best, window, tuple(runs), governing, reason=reason, tolerance=tolerance)
-
-
-def below_floor(result: VmcgResult) -> bool:
-    """Whether an ``ok`` result is controllable down to the lowest speed searched (no run below its
-    V_mcg failed, so V_mcg is an upper bound: the report reads "at or below")."""
-    return result.status == "ok" and not any(
-        r.summary.V_ef < result.V_mcg and r.summary.outcome != "recovered" for r in result.runs)  # as columns.vmcg_below_floor
 
 
 def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:

@@ -61,7 +61,7 @@ import numpy as np
 from numba import njit
 
 from ..atmosphere import cas_to_tas, tas_to_cas
-from ..conditions import GroundConditions
+from ..conditions import INTEGRATION_STEP, GroundConditions
 from ..critical_engine import engine_for_single_case
 from ..results import EngineFailureRun, RunSummary, TimeHistory
 from .forces import airflow
@@ -73,9 +73,8 @@ if TYPE_CHECKING:
 
 __all__ = ["simulate_engine_failure", "run_model", "DT", "T_MAX"]
 
-#: Default integration step [s]: V_MCG within 0.05 m/s (in practice 0.005 m/s) of a 5 ms step
-#: (tests/unit/test_ground_numerics.py); the surfaces' exact lags leave no stiff state in RK4.
-DT = 0.04
+#: Default integration step [s] (one default for the API and campaigns: ``conditions.INTEGRATION_STEP``).
+DT = INTEGRATION_STEP
 #: Longest run [s] after the cut.
 T_MAX = 60.0
 
@@ -505,7 +504,7 @@ def simulate_engine_failure(
     *,
     failed_engine: str | None = "default",
     keep_history: bool = True,
-    dt: float = DT,
+    dt: float | None = None,
     end: str = "parallel",
 ) -> EngineFailureRun:
     """Simulate the takeoff run after one engine fails at ``V_ef``.
@@ -524,8 +523,8 @@ def simulate_engine_failure(
         ``None`` keeps all engines running.
     keep_history : bool
         Return the time history with the summary.
-    dt : float
-        Integration step [s].
+    dt : float, optional
+        Integration step [s]; default ``conditions.integration_step``.
     end : {"parallel", "rotation"}
         Where the run stops: at completed recovery to a direction parallel to the centerline
         (what the V_MCG search uses), or at V_R with the same pilot inputs (to check a reported
@@ -539,5 +538,5 @@ def simulate_engine_failure(
     if failed_engine == "default":
         failed_engine = aircraft.engines[engine_for_single_case(aircraft.engines, conditions.failed_engine)].name
     model = build_model(aircraft, conditions, failed_engine)
-    return run_model(model, V_ef, dt=dt, deviation_limit=conditions.deviation_limit,
+    return run_model(model, V_ef, dt=conditions.integration_step if dt is None else dt, deviation_limit=conditions.deviation_limit,
                      deviation_at=conditions.deviation_at, keep_history=keep_history, end=end)

@@ -118,18 +118,18 @@ def test_headwind_is_favourable_and_tailwind_adverse(aircraft):
 
 def test_controllable_down_to_the_floor_is_flagged_not_bracketed(aircraft):
     # V_MCG is about 34 m/s at t_pd = 1.5 s; with the floor at 40 m/s every speed searched recovers.
-    from flighttest.ground.search import below_floor, search_model
+    from flighttest.ground.search import search_model
 
     conditions = cond(1.5)
     result = search_model(build_model(aircraft, conditions, "right_outboard"), conditions, V_min=40.0)
-    assert result.status == "ok" and below_floor(result)
+    assert result.status == "ok" and result.below_floor
     assert result.V_mcg == min(r.summary.V_ef for r in result.runs) >= 40.0
     assert "at or below" in result.reason
     from flighttest.columns import vmcg_below_floor
     assert vmcg_below_floor(result.to_dict()) is True
     # A bracketed V_MCG is not flagged.
     bracketed = find_vmcg(aircraft, conditions)
-    assert bracketed.status == "ok" and not below_floor(bracketed) and bracketed.reason == ""
+    assert bracketed.status == "ok" and not bracketed.below_floor and bracketed.reason == ""
     assert vmcg_below_floor(bracketed.to_dict()) is False
 
 

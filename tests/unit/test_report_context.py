@@ -176,6 +176,7 @@ def test_a_vmcg_controllable_down_to_the_floor_reads_at_or_below():
 
     record = fx._vmcg_record(1.0, 30.0)  # every run of the search at or above 30 m/s recovered
     record["vmcg"]["runs"] = [r for r in record["vmcg"]["runs"] if r["V_ef"] >= 30.0]
+    record["vmcg"]["below_floor"] = True  # as VmcgResult.to_dict() gives for these runs
     assert status_text(record).startswith("V_MCG at or below 30.00 m/s")
     assert result_row(record)["vmcg_below_floor"] is True
     bracketed = fx._vmcg_record(1.0, 34.0)  # runs below 34 m/s exceeded the limit
