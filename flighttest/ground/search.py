@@ -5,8 +5,9 @@ controllable speeds can instead form a window: d_max falls as the failure speed 
 some speed on the airplane reaches V_R before its path is parallel again, which does not
 demonstrate control; for long reaction delays the window closes (Table 1, t_pd = 2.5 s).
 
-Here a run demonstrates control only if its path is parallel again before liftoff with
-d_max <= limit (``recovered``). The search scans downward from just below V_R in steps of
+Here a run demonstrates control only if its recovery to a direction parallel to the centerline is
+completed (:mod:`flighttest.ground.simulate`; or the airplane lifts off after its path was parallel)
+with d_max <= limit (``recovered``). The search scans downward from just below V_R in steps of
 ``scan_step``: through the speeds that reach V_R first (``not_parallel``), into the window, and
 stops at the first failure below it. The lower edge of the window is bisected to ``tolerance``.
 When the scan steps straight from ``not_parallel`` to a deviation beyond the limit, the window
@@ -148,7 +149,7 @@ def search_model(
             else:
                 lo, lower_fail = run.summary.V_ef, run
 
-    parallel = [_criterion(r, conditions) for r in runs if r.summary.ended_by == "parallel"]
+    parallel = [_criterion(r, conditions) for r in runs if r.summary.t_parallel is not None]
     best = min(parallel, default=math.inf)
     if lowest_pass is None:
         reason = ("no engine-failure speed below V_R brings the path back parallel to the centerline before liftoff"
