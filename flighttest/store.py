@@ -35,6 +35,10 @@ from .columns import COLUMNS, RESULT_COLUMNS, result_row
 __all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
+#: The ``format`` of a flighttest manifest: what makes a folder recognisably a run directory.
+MANIFEST_FORMAT = "flighttest-manifest/1"
+#: What a run directory holds before its manifest is written (a run killed that early).
+_SKELETON = ("points", "histories", "rerun")
 
 
 def jsonable(value: Any) -> Any:
@@ -96,8 +100,9 @@ class RunDirectory:
     def prepare(cls, path: str | Path, *, force: bool = False, resume: bool = False) -> "RunDirectory":
         """Create the run directory, refusing to overwrite one without ``force`` or ``resume``.
 
-        ``force`` deletes an existing run directory (one with a manifest) or an empty folder; it
-        never deletes a folder that is not a run directory. ``resume`` keeps what is there.
+        ``force`` deletes an existing run directory (a folder whose ``manifest.json`` has the
+        flighttest manifest format) or an empty folder; ``resume`` keeps what is there. Neither
+        touches a folder that is not a run directory.
 
         Raises
         ------
@@ -108,16 +113,15 @@ class RunDirectory:
         p = run.path
         if p.exists() and not p.is_dir():
             raise InputError.single(str(p), "the output path exists and is not a folder")
-        if p.is_dir() and any(p.iterdir()):
-            if resume:
-                pass
-            elif force:
-                if not (p / MANIFEST).is_file():
-                    raise InputError.single(
-                        str(p), "--force deletes run directories only, and this folder has no manifest.json; "
-                        "choose another output folder")
+        if p.is_dir() and not run._is_empty():
+            if not run.is_run_directory():
+                what = "resume" if resume else "replace (--force)" if force else "use"
+                raise InputError.single(
+                    str(p), f"not a flighttest run directory (no flighttest manifest.json): nothing to {what}; "
+                    "flighttest writes only into its own run directories, choose another output folder")
+            if force and not resume:
                 shutil.rmtree(p)
-            else:
+            elif not resume:
                 raise InputError.single(
                     str(p), "the output folder exists; use --resume to continue that run, --force to replace it, "
                     "or choose another folder")
@@ -125,6 +129,15 @@ class RunDirectory:
             folder.mkdir(parents=True, exist_ok=True)
         run.remove_partial_files()
         return run
+
+    def is_run_directory(self) -> bool:
+        """Whether the folder holds a flighttest manifest (:data:`MANIFEST_FORMAT`)."""
+        manifest = self.read_manifest()
+        return isinstance(manifest, dict) and manifest.get("format") == MANIFEST_FORMAT
+
+    def _is_empty(self) -> bool:
+        """Empty, or only the empty skeleton of a run killed before it wrote its manifest."""
+        return all(e.name in _SKELETON and e.is_dir() and not any(e.iterdir()) for e in self.path.iterdir())
 
     def remove_partial_files(self) -> None:
         """Delete temporary files left by a killed run."""
@@ -232,8 +245,9 @@ def read_run(out_dir: str | Path) -> tuple[list[dict], dict]:
     Returns
     -------
     records, manifest
-        The point records in campaign order (the order of the manifest's ``input_hashes``; records
-        it does not name follow, by ``point_id``) and the manifest (empty if there is none).
+        The point records of the campaign, in its order (the manifest's ``input_hashes``: records
+        it does not name are left out; without a manifest, all records by ``point_id``) and the
+        manifest (empty if there is none).
 
     Raises
     ------
@@ -259,5 +273,7 @@ def read_run(out_dir: str | Path) -> tuple[list[dict], dict]:
         records.append(record)
     manifest = _read_json(out / MANIFEST) if (out / MANIFEST).is_file() else {}
     order = {point_id: i for i, point_id in enumerate(manifest.get("input_hashes") or {})}
+    if order:  # exactly the campaign's points: a point removed before a --resume is not shown
+        records = [r for r in records if r["point_id"] in order]
     records.sort(key=lambda r: (order.get(r["point_id"], len(order)), r["point_id"]))
     return records, manifest

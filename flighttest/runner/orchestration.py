@@ -26,7 +26,8 @@ from typing import Sequence
 from .. import __version__, sources
 from ..campaign import Campaign
 from ..evaluate import evaluate_point
-from ..store import RunDirectory
+from ..errors import InputError
+from ..store import MANIFEST_FORMAT, RunDirectory
 from .batches import Evaluator, make_batches, run_batch, stored_or_failed
 from .executors import Executor, LocalExecutor
 from .progress import make_progress
@@ -118,6 +119,10 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
     run = RunDirectory.prepare(out_dir, force=force, resume=resume)
     executor = executor or LocalExecutor()
     previous = run.read_manifest() if resume else None
+    if previous and not _same_campaign(previous, campaign):
+        raise InputError.single(
+            str(run.path), f"this run directory holds the campaign {previous.get('title')!r} "
+            f"({Path(previous['campaign']['path']).name}); resume it with that campaign, or choose another folder")
     run_id = (previous or {}).get("run_id") or uuid.uuid4().hex
 
     reused = {}
@@ -140,7 +145,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                 raise
         run.copy_inputs(campaign.path, campaign.aircraft_path)
         manifest = {
-            "format": "flighttest-manifest/1",
+            "format": MANIFEST_FORMAT,
             "run_id": run_id,
             "title": campaign.title,
             "campaign": {"path": str(campaign.path), "sha256": campaign.campaign_sha256},
@@ -190,3 +195,11 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                  timings_s=dict(sorted(timings.items())))
     run.write_manifest(manifest)
     return RunOutcome(run, ordered, sorted(timings), sorted(reused), timings, merging)
+
+
+def _same_campaign(manifest: dict, campaign: Campaign) -> bool:
+    """Whether a run directory's manifest is of this campaign (same file name and title; its points
+    may have been edited since)."""
+    stored = manifest.get("campaign") or {}
+    return (manifest.get("title") == campaign.title
+            and Path(str(stored.get("path", ""))).name == Path(campaign.path).name)

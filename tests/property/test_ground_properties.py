@@ -51,6 +51,8 @@ def test_a_longer_delay_never_lowers_vmcg(mass, cg, t_pd, extra):
 @settings(max_examples=15, deadline=None)
 @given(mass=masses, cg=cgs, t_pd=delays, V_ef=speeds)
 @example(mass=44000.0, cg=0.375, t_pd=2.390625, V_ef=48.0)  # ends 23 m off the centerline, skidding at 12.5 deg
+@example(mass=44000.0, cg=0.375, t_pd=1.0, V_ef=53.0)  # recovered, then skids 25 deg the other way on full rudder
+@example(mass=44000.0, cg=0.375, t_pd=2.25, V_ef=26.0)  # 232 m off: the peak 1.2 mm above the step ends
 def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, cg, t_pd, V_ef):
     """The operating engines keep accelerating the airplane while its tires roll (path sideslip
     under 5 deg). A skidding airplane may stop: at 12.5 deg the tires' side force has a component
@@ -64,8 +66,12 @@ def test_deviation_is_toward_the_failed_engine_and_the_speed_keeps_rising(mass, 
     assert np.all(h.y[before] >= -1e-6), "a right failure never takes the CG left of the centerline before parallel"
     rolling = np.abs(h.beta_k[1:]) < np.radians(5.0)
     assert np.all(np.diff(h.V)[rolling] > 0), "the operating engines keep accelerating the airplane"
-    assert h.V[-1] > h.V[0]
-    # d_max: toward the failed engine until recovery is completed, its peak located inside a step
-    # (the rows are the step ends, up to 1 mm from that peak).
+    if np.all(rolling):  # the pilot holds full rudder past parallel: the run may end in a skid
+        assert h.V[-1] > h.V[0]
+    # d_max: toward the failed engine until recovery is completed, its peak located inside a step.
+    # The rows are the step ends; a peak between two of them lies above both by at most
+    # max|y''| dt^2 / 8.
     recovering = h.t <= (s.t_recovered if s.t_recovered is not None else np.inf)
-    assert np.max(h.y[recovering]) - 1e-12 <= s.d_max <= np.max(h.y[recovering]) + 1e-3
+    y_dd = np.gradient(np.gradient(h.y, h.t), h.t)
+    slack = np.max(np.abs(y_dd)) * np.max(np.diff(h.t)) ** 2 / 8 + 1e-6
+    assert np.max(h.y[recovering]) - 1e-12 <= s.d_max <= np.max(h.y[recovering]) + slack

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from flighttest.errors import InputError
-from flighttest.store import RESULT_COLUMNS, RunDirectory, atomic_write, jsonable, results_frame
+from flighttest.store import MANIFEST_FORMAT, RESULT_COLUMNS, RunDirectory, atomic_write, jsonable, results_frame
 
 
 def record(point_id: str, kind: str = "vmcg", status: str = "ok", **extra) -> dict:
@@ -30,7 +30,7 @@ def test_atomic_write_leaves_only_the_final_file(tmp_path):
 
 def test_prepare_refuses_an_existing_folder_without_a_flag(tmp_path):
     run = RunDirectory.prepare(tmp_path / "out")
-    run.write_manifest({"run_id": "x"})
+    run.write_manifest({"format": MANIFEST_FORMAT, "run_id": "x"})
     with pytest.raises(InputError, match="--resume.*--force"):
         RunDirectory.prepare(tmp_path / "out")
     RunDirectory.prepare(tmp_path / "out", resume=True)
@@ -41,13 +41,14 @@ def test_prepare_refuses_an_existing_folder_without_a_flag(tmp_path):
 
 def test_force_never_deletes_a_folder_that_is_not_a_run(tmp_path):
     (tmp_path / "thesis.tex").write_text("years of work")
-    with pytest.raises(InputError, match="no manifest.json"):
+    with pytest.raises(InputError, match="not a flighttest run directory"):
         RunDirectory.prepare(tmp_path, force=True)
     assert (tmp_path / "thesis.tex").read_text() == "years of work"
 
 
 def test_partial_files_of_a_killed_run_are_removed(tmp_path):
     run = RunDirectory.prepare(tmp_path / "out")
+    run.write_manifest({"format": MANIFEST_FORMAT, "run_id": "x"})
     (run.points / ".vmcg-1.json.abc.tmp").write_text("{half")
     RunDirectory.prepare(tmp_path / "out", resume=True)
     assert list(run.points.iterdir()) == []
