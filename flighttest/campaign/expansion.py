@@ -63,9 +63,10 @@ def expand_range(spec: Any, dimension: str, *, units_required: bool = True) -> l
         raise ValueError(f"range step must be positive, found {spec['step']!r}")
     if si["stop"] < si["start"]:
         raise ValueError(f"range stop {spec['stop']!r} is below start {spec['start']!r}")
-    n = int(math.floor((si["stop"] - si["start"]) / si["step"] + 1e-9)) + 1
-    if n > MAX_POINTS:
-        raise ValueError(f"the range has {n} values, more than {MAX_POINTS}")
+    steps = (si["stop"] - si["start"]) / si["step"]
+    if not steps < MAX_POINTS:  # also a step so small that the count overflows (1e-320 s)
+        raise ValueError(f"the range has more than {MAX_POINTS} values (step {spec['step']!r})")
+    n = int(math.floor(steps + 1e-9)) + 1
     # write the values in the unit of start, as the user would list them
     ureg = registry()
     si_unit = DIMENSIONS[dimension][0] or "dimensionless"

@@ -15,6 +15,7 @@ completed; see the ``message`` column) or the Rerun log could not be written, 2 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 
 from ..campaign import load_campaign
@@ -36,6 +37,18 @@ def _positive_int(text: str) -> int:
     return value
 
 
+_ADDRESS = re.compile(r"^(?:(?:tcp|tls|ws|wss)://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(\d{1,5})$")
+
+
+def _scheduler_address(text: str) -> str:
+    """A Dask scheduler address, ``host:port`` or ``tcp://host:port`` (checked before anything runs)."""
+    match = _ADDRESS.match(text.strip())
+    if not match or not 0 < int(match.group(1)) < 65536:
+        raise argparse.ArgumentTypeError(
+            f"expected a scheduler address such as '127.0.0.1:8786' or 'tcp://host:8786', found {text!r}")
+    return text.strip()
+
+
 def add_parser(subparsers) -> None:
     parser = subparsers.add_parser("run", help="run a campaign into a run directory", description=help_text(__doc__),
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -45,7 +58,7 @@ def add_parser(subparsers) -> None:
                         help="worker processes (default: every core)")
     parser.add_argument("--executor", choices=("local", "dask"), default="local",
                         help="local processes (default) or a Dask distributed cluster")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
+    parser.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler_address,
                         help="address of a running Dask scheduler (implies --executor dask); its workers must "
                         "see OUT. Default: a LocalCluster on 127.0.0.1 with --jobs workers")
     parser.add_argument("--batch-size", type=_positive_int, default=None, metavar="N",

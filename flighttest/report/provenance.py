@@ -9,6 +9,7 @@ from typing import Any
 import yaml
 
 from ..aircraft import load_aircraft
+from ..yamlfile import load_yaml
 from ..errors import InputError
 from ..units import DIMENSIONS, UnitError, registry
 
@@ -64,7 +65,12 @@ def aircraft(out: Path) -> dict:
     if not path.is_file():
         return {"stored": False, "name": None, "description": "", "rows": [], "nose_wheel_load": None,
                 "problem": "no aircraft.yaml in the run directory"}
-    raw = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    try:
+        raw = load_yaml(path)[0]
+    except InputError as exc:  # a damaged copy: the report says so instead of failing
+        return {"stored": True, "name": None, "description": "", "rows": [], "nose_wheel_load": None,
+                "problem": str(exc)}
+    raw = raw if isinstance(raw, dict) else {}
     try:
         model = load_aircraft(path).model_dump()
         problem = ""

@@ -28,6 +28,7 @@ CASES = {
     "deep-nesting.yaml": (1, "nested too deeply"),
     "latin1-byte.yaml": (4, "byte 0xe9 is not UTF-8; save the file as UTF-8"),
     "tab-after-key.yaml": (6, "a tab: YAML indents and separates with spaces"),
+    "range-step-underflow.yaml": (7, "the range has more than 100000 values"),
 }
 
 
@@ -61,3 +62,17 @@ def test_numbers_people_write_still_read():
     assert to_si("1e-5 s^2/m^2", "per_speed_squared") == 1e-5
     assert to_si("54500 kg", "mass") == 54500.0 and to_si("54.5 t", "mass") == 54500.0
     assert to_si("10 K", "temperature_difference") == 10.0
+
+
+@pytest.mark.parametrize("address", ["127.0.0.1:notaport", "127.0.0.1", "host:99999"])
+def test_a_malformed_scheduler_address_is_a_usage_error(address, capsys):
+    assert main(["run", str(HOSTILE / "comma-decimal.yaml"), "-o", "unused", "--scheduler", address]) == 2
+    assert "expected a scheduler address such as '127.0.0.1:8786'" in capsys.readouterr().err
+
+
+def test_the_report_names_a_damaged_stored_aircraft_file(tmp_path):
+    from flighttest.report.provenance import aircraft as aircraft_section
+
+    (tmp_path / "aircraft.yaml").write_text("a: [\n")
+    section = aircraft_section(tmp_path)
+    assert section["stored"] and section["rows"] == [] and "not valid YAML" in section["problem"]
