@@ -8,7 +8,7 @@
 from .jitcache import source_keyed_cache
 
 with source_keyed_cache():  # every compiled module is imported (decorated) here
-    from . import forces, model, pilot, simulate  # noqa: F401
+    from . import forces, integrate, model, pilot, simulate  # noqa: F401
     from .balance import balance_vmcg
     from .search import find_vmcg
     from .simulate import simulate_engine_failure

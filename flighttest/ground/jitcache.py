@@ -2,7 +2,7 @@
 
 numba's on-disk cache checks only the timestamp of the file that defines each function, but a
 compiled function carries copies of the compiled functions it calls from other files. Change
-``forces.py`` and the cached ``simulate._integrate`` would go on running the old forces. Keying
+``forces.py`` and the cached ``integrate.integrate`` would go on running the old forces. Keying
 the cache folder by a hash of every source file of this package makes any change compile afresh
 (:func:`flighttest.sources.source_digest`, the digest that also keys the stored points of ``--resume``).
 """

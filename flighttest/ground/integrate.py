@@ -1,0 +1,292 @@
+"""The compiled integration of one engine-failure run (used by :mod:`flighttest.ground.simulate`).
+
+Fixed-step classical Runge-Kutta (RK4) for the kinematic states (x_e, y_e, V_k, chi, psi, r),
+compiled with numba. The rudder, aileron and elevator are not RK4 states: over each step they follow
+the exact solution of their first-order lags with the pilot's command held at its value at the
+start of the step, delta = c + (delta_0 - c) exp(-tau / T). That is stable for every time constant
+T > 0 and tends to the step input as T -> 0 (an RK4 stage on a lag diverges for T below about
+dt / 2.8, 7 ms at the default step). The engine spool-down (eq. 25) is the closed form in t, exact
+for any T_p. At a very low path speed the tires make the track angle a fast mode (rate up to
+K(0) g / V_k); the step is cut there to keep RK4 stable (:data:`TIRE_MODE_STEP`; below about
+2 m/s at the default step). The step grid is broken at the pilot's reaction t_pd so that no step straddles the
+rudder and aileron command step (an RK step across it makes an O(dt) error). The path-parallel
+event (and the peak of the deviation there, by cubic Hermite interpolation of y_e) and liftoff are
+located inside their step. A non-finite or unphysical state (NaN, path speed <= 0, |beta_k| > 90
+deg, |r| > 2 rad/s) stops the run with a :class:`FloatingPointError` naming the cause, so that the
+point is an error, never a result. The step ``dt`` is a parameter (default ``simulate.DT`` = 0.04 s:
+V_MCG within 0.005 m/s, d_max within 5 mm of a 5 ms step on both example airplanes); the step-size
+convergence is tested in ``tests/unit/test_ground_numerics.py``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .forces import airflow
+from .model import N_STATE, Output, State, derivatives
+
+__all__ = ["integrate", "steady_elevator", "ENDED_BY", "FAULTS", "SETTLED", "BETA_K_MAX", "YAW_RATE_MAX",
+           "TIRE_MODE_STEP"]
+
+ENDED_BY = ("parallel", "liftoff", "time_limit", "deviation_stop")
+#: What :func:`_integrate` found unphysical (index 0: nothing).
+FAULTS = ("", "a state is not finite (NaN or infinite)", "the path speed fell to zero or below",
+           "the path sideslip |beta_k| exceeds 90 deg", "the yaw rate |r| exceeds 2 rad/s (115 deg/s)",
+           "the time history outgrew its buffer (steps cut at a very low path speed)")
+#: Completed recovery: the failed engine's transient thrust and the rudder and aileron travel left
+#: are within this fraction of their initial amounts (a time of ln(1 / SETTLED) = 3.0 time constants).
+SETTLED = 0.05
+#: Path sideslip beyond which the run is stopped as unphysical [rad] (the airplane going sideways).
+BETA_K_MAX = 0.5 * math.pi
+#: Yaw rate beyond which the run is stopped as unphysical [rad/s].
+YAW_RATE_MAX = 2.0
+#: Largest (tire mode rate x step) [-]; RK4 is stable below 2.8.
+TIRE_MODE_STEP = 1.4
+_N_KINEMATIC = int(State.DELTA_R)  # x_e ... r: the RK4 states; the surfaces follow their exact lags
+
+
+@njit(cache=True, inline="always")
+def _lag(delta0, command, decay):
+    """Exact first-order lag: the deflection after a time whose decay factor exp(-t / T) is ``decay``."""
+    return command + (delta0 - command) * decay
+
+
+@njit(cache=True)
+def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new_state):
+    """One step of ``h`` [s] from ``state`` at ``t`` into ``new_state``, ``k1`` and ``outputs_start`` given.
+
+    The kinematic states (x_e ... r) take a classical RK4 step. The surfaces are not RK4 states:
+    each follows the exact solution of its lag 1 / (T s + 1) with the pilot's command held at its
+    value at the start of the step, delta(t + tau) = c + (delta(t) - c) exp(-tau / T), at the
+    stages (tau = h/2, h) and at the end. That is stable for every T > 0 and tends to the step
+    input as T -> 0 (an RK4 stage on the lag diverges for T below about h / 2.8). ``k1`` and
+    ``outputs_start`` are the derivative and outputs at (t, state); ``k2`` ... ``k4``, ``tmp`` and
+    ``outputs`` are work arrays.
+    """
+    c_r = outputs_start[Output.RUDDER_COMMAND]
+    c_a = outputs_start[Output.AILERON_COMMAND]
+    c_e = outputs_start[Output.ELEVATOR_COMMAND]
+    e_r = math.exp(-0.5 * h / params.rudder_time_constant)
+    e_a = math.exp(-0.5 * h / params.aileron_time_constant)
+    e_e = math.exp(-0.5 * h / params.elevator_time_constant)
+    d_r, d_a, d_e = state[State.DELTA_R], state[State.DELTA_A], state[State.DELTA_E]
+    for j in range(_N_KINEMATIC):
+        tmp[j] = state[j] + 0.5 * h * k1[j]
+    tmp[State.DELTA_R] = _lag(d_r, c_r, e_r)
+    tmp[State.DELTA_A] = _lag(d_a, c_a, e_a)
+    tmp[State.DELTA_E] = _lag(d_e, c_e, e_e)
+    derivatives(t + 0.5 * h, tmp, reacted, params, tables, k2, outputs)
+    for j in range(_N_KINEMATIC):
+        tmp[j] = state[j] + 0.5 * h * k2[j]
+    derivatives(t + 0.5 * h, tmp, reacted, params, tables, k3, outputs)
+    for j in range(_N_KINEMATIC):
+        tmp[j] = state[j] + h * k3[j]
+    tmp[State.DELTA_R] = _lag(d_r, c_r, e_r * e_r)
+    tmp[State.DELTA_A] = _lag(d_a, c_a, e_a * e_a)
+    tmp[State.DELTA_E] = _lag(d_e, c_e, e_e * e_e)
+    derivatives(t + h, tmp, reacted, params, tables, k4, outputs)
+    for j in range(_N_KINEMATIC):
+        new_state[j] = state[j] + h * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]) / 6.0
+    new_state[State.DELTA_R] = tmp[State.DELTA_R]
+    new_state[State.DELTA_A] = tmp[State.DELTA_A]
+    new_state[State.DELTA_E] = tmp[State.DELTA_E]
+
+
+@njit(cache=True)
+def _state_fault(state):
+    """0 if ``state`` is physical, else the :data:`FAULTS` index of what is not."""
+    for j in range(N_STATE):
+        if not math.isfinite(state[j]):
+            return 1
+    if state[State.V_K] <= 0.0:
+        return 2
+    if abs(state[State.CHI] - state[State.PSI]) > BETA_K_MAX:
+        return 3
+    if abs(state[State.R]) > YAW_RATE_MAX:
+        return 4
+    return 0
+
+
+@njit(cache=True)
+def _main_gear_y(state, side, params):
+    """Lateral position [m] of the outermost main wheel on the ``side`` (+1 right) of the failed engine."""
+    return (state[State.Y_E] - params.main_gear_arm * math.sin(state[State.PSI])
+            + side * params.main_gear_half_track * math.cos(state[State.PSI]))
+
+
+@njit(cache=True)
+def steady_elevator(state, params, tables, d_state, outputs):
+    """The elevator the pilot holds at ``state`` before the cut (its command, settled) [rad]."""
+    state[State.DELTA_E] = 0.0
+    derivatives(0.0, state, False, params, tables, d_state, outputs)
+    return outputs[Output.ELEVATOR_COMMAND]
+
+
+@njit(cache=True)
+def _record(hist_t, hist_state, hist_outputs, n, t, state, outputs):
+    """Store time, state and outputs as row ``n`` of the history; return the next row."""
+    hist_t[n] = t
+    hist_state[n, :] = state
+    hist_outputs[n, :] = outputs
+    return n + 1
+
+
+@njit(cache=True)
+def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, tables, record, hist_t, hist_state,
+               hist_outputs):
+    """Integrate one run from the cut at path speed ``V_k0`` [m/s] and heading ``psi0`` [rad].
+
+    ``t_pd`` [s] is the pilot's reaction, ``dt`` [s] the step, ``t_max`` [s] the time limit;
+    ``stop_deviation`` [m] stops the run once |y_e| exceeds it before recovery is completed (0:
+    never); ``to_rotation`` keeps integrating after completed recovery until V_R or ``t_max``.
+    With ``record`` each step is stored in the ``hist_*`` arrays.
+
+    Returns
+    -------
+    tuple
+        (ended_by index into ``ENDED_BY``, d_max [m], t at d_max [s], x_e at d_max [m],
+        main-gear d_max [m], t_end [s], airspeed at the end [m/s], rows recorded,
+        t of the first return to parallel [s] (-1: none), t of completed recovery [s] (-1: none),
+        largest CG and main-gear deviation toward the failed engine over the run [m] while the
+        path has stayed within 90 deg of the runway direction,
+        fault index into ``FAULTS`` (0: none), t of the fault [s]).
+    """
+    n_out = Output.THRUST + tables.engine_lateral.shape[0]
+    state = np.zeros(N_STATE)
+    state[State.V_K] = V_k0
+    state[State.PSI] = psi0
+    state[State.DELTA_R] = params.rudder_trim
+    new = np.zeros(N_STATE)
+    k1, k2, k3, k4, tmp = np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(N_STATE)
+    outputs, outputs_start = np.zeros(n_out), np.zeros(n_out)
+    state[State.DELTA_E] = steady_elevator(state, params, tables, k1, outputs)
+    fi = params.failed_engine
+    side = 0.0 if fi < 0 else math.copysign(1.0, tables.engine_lateral[fi])
+    # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
+    n1 = int(math.ceil(t_pd / dt - 1e-9)) if t_pd > 0.0 else 0
+    dt1 = t_pd / n1 if n1 > 0 else dt
+    # The tires make the track angle a fast mode at low speed, rate up to K(0) g / V_k; RK4 is
+    # stable for rate * step < 2.8: the step is cut to keep it below TIRE_MODE_STEP.
+    tire_rate = tables.tire_K[0] * params.gravity
+    # Completed recovery needs the failed engine's transient thrust, and the rudder and aileron
+    # after the reaction, within SETTLED of their initial amounts (eq. 25 and the lags).
+    log_settled = math.log(1.0 / SETTLED)
+    t_settled = max(params.spool_down_time_constant * log_settled,
+                    t_pd + max(params.rudder_time_constant, params.aileron_time_constant) * log_settled)
+    t = 0.0
+    n_rec = 0
+    d_max, t_dmax, x_dmax = 0.0, 0.0, 0.0
+    # Deviations count toward the failed engine (side * y; |y| with all engines running): the
+    # full-rudder pilot may swing the airplane past the centerline once it is recovered.
+    d_gear = side * _main_gear_y(state, side, params) if side != 0.0 else 0.0
+    toward, toward_gear = 0.0, d_gear
+    t_parallel, t_recovered = -1.0, -1.0
+    fault, t_fault = 0, 0.0
+    forward = True
+    ended = 2
+    while True:
+        reacted = t >= t_pd - 1e-9
+        derivatives(t, state, reacted, params, tables, k1, outputs_start)
+        # Completed recovery, checked where the derivative is known: parallel once, the asymmetry
+        # and the inputs settled, and neither the path, the yaw rate nor the yaw acceleration
+        # toward the failed engine.
+        if (t_parallel >= 0.0 and t_recovered < 0.0 and t >= t_settled and side * state[State.CHI] <= 0.0
+                and side * state[State.R] <= 0.0 and side * k1[State.R] <= 0.0):
+            t_recovered = t
+            if not to_rotation:
+                ended = 0
+                break
+        step = dt if reacted else min(dt1, t_pd - t)
+        if tire_rate * step > TIRE_MODE_STEP * state[State.V_K]:
+            step = TIRE_MODE_STEP * state[State.V_K] / tire_rate
+        if t + step > t_max:
+            step = t_max - t
+        if step <= 1e-12:
+            ended = 2
+            break
+        if record:
+            if n_rec >= hist_t.shape[0] - 1:
+                fault, t_fault = 5, t
+                break
+            n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
+        _rk4_stages(t, step, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new)
+        fault = _state_fault(new)
+        if fault != 0:
+            t_fault = t + step
+            break
+        t_new = t + step
+        chi0, chi1 = state[State.CHI], new[State.CHI]
+        recovering = t_recovered < 0.0
+        # The path turns parallel to the centerline (side * chi from > 0 to <= 0): the deviation
+        # toward the failed engine peaks inside the step. Locate it there.
+        if side != 0.0 and side * chi0 > 0.0 and side * chi1 <= 0.0:
+            theta = chi0 / (chi0 - chi1)
+            # Cubic Hermite on y_e with dy_e/dt = V_k sin chi at both ends; linear on the rest.
+            dy0 = state[State.V_K] * math.sin(chi0) * step
+            dy1 = new[State.V_K] * math.sin(chi1) * step
+            th2, th3 = theta * theta, theta * theta * theta
+            y_ev = ((2 * th3 - 3 * th2 + 1) * state[State.Y_E] + (th3 - 2 * th2 + theta) * dy0
+                    + (-2 * th3 + 3 * th2) * new[State.Y_E] + (th3 - th2) * dy1)
+            t_ev = t + theta * step
+            for j in range(N_STATE):
+                tmp[j] = state[j] + theta * (new[j] - state[j])
+            tmp[State.Y_E] = y_ev
+            if t_parallel < 0.0:
+                t_parallel = t_ev
+            if recovering and side * y_ev > d_max:
+                d_max, t_dmax, x_dmax = side * y_ev, t_ev, tmp[State.X_E]
+            g = _main_gear_y(tmp, side, params)
+            if forward:
+                toward = max(toward, side * y_ev)
+                toward_gear = max(toward_gear, side * g)
+            if recovering:
+                d_gear = max(d_gear, side * g)
+        # Liftoff when the airspeed reaches V_R.
+        Va0 = airflow(state[State.V_K], chi0, state[State.PSI], params)[0]
+        Va1 = airflow(new[State.V_K], chi1, new[State.PSI], params)[0]
+        if Va1 >= params.rotation_speed_tas:
+            theta = (params.rotation_speed_tas - Va0) / (Va1 - Va0) if Va1 > Va0 else 1.0
+            theta = min(max(theta, 0.0), 1.0)
+            for j in range(N_STATE):
+                new[j] = state[j] + theta * (new[j] - state[j])
+            t_new = t + theta * step
+            ended = 1
+        for j in range(N_STATE):
+            state[j] = new[j]
+        t = t_new
+        dev = side * state[State.Y_E] if side != 0.0 else abs(state[State.Y_E])
+        if recovering:
+            if dev > d_max:
+                d_max, t_dmax, x_dmax = dev, t, state[State.X_E]
+        if side != 0.0:
+            g = _main_gear_y(state, side, params)
+            if recovering:
+                d_gear = max(d_gear, side * g)
+            if forward:
+                toward = max(toward, side * state[State.Y_E])
+                toward_gear = max(toward_gear, side * g)
+        # Once the path has turned 90 deg off the runway direction (full rudder held long after the
+        # recovery: a ground loop), the run no longer describes a takeoff: stop counting toward.
+        forward = forward and abs(state[State.CHI]) < 0.5 * math.pi
+        if ended != 2:
+            if ended == 1 and t_parallel >= 0.0 and t_recovered < 0.0:
+                t_recovered = t  # liftoff after the path was parallel: the ground run, and its recovery, end here
+            break
+        if t >= t_max - 1e-12:
+            ended = 2
+            break
+        if recovering and stop_deviation > 0.0 and dev > stop_deviation:
+            ended = 3
+            break
+    if fault == 0 and ended != 0:
+        derivatives(t, state, t >= t_pd - 1e-9, params, tables, k1, outputs)
+        outputs_start[:] = outputs
+    if record and fault == 0:
+        n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
+    return (ended, d_max, t_dmax, x_dmax, d_gear, t, outputs_start[Output.V_A], n_rec, t_parallel, t_recovered,
+            toward, toward_gear, fault, t_fault)
+
+
