@@ -1,4 +1,4 @@
-"""Hypothesis properties of the ground-run model: mirror symmetry and orderings (STYLE.md sec. 5)."""
+"""Hypothesis properties of the ground-run model: mirror symmetry and orderings."""
 
 import math
 from dataclasses import replace
