@@ -1,0 +1,196 @@
+"""The measured-run file: one flown engine cut's time history, read and converted to SI.
+
+The contract (``docs/flights.md``)
+----------------------------------
+- CSV (comma separated, one header row, one row per sample) or Parquet with the same columns.
+- Each header cell is ``name [unit]`` with a unit pint reads (``time [s]``, ``lateral_deviation [ft]``,
+  ``cas [kt]``); a dimensionless column has no bracket. Names are matched case-insensitively;
+  columns the contract does not name are kept out of the run and listed in ``MeasuredRun.ignored``.
+- Required: ``time``; ``lateral_deviation`` (CG from the runway centerline, right positive);
+  ``cas`` or ``ground_speed``; ``heading`` (from the runway heading, nose right positive).
+- Optional: ``along_track``, ``yaw_rate``, ``roll``, ``rudder`` (trailing edge left positive, as
+  in the model), ``aileron`` (rolling right positive), ``pedal_force``, ``thrust_<engine name>``,
+  ``engine_cut`` (0 before the cut, 1 from the first sample at or after it).
+- Time strictly increasing; the required channels have a value in every row; an optional channel
+  may leave cells empty (missing samples, NaN).
+
+Every mistake is an :class:`~flighttest.errors.InputError` naming the file, the line (CSV: the
+file's line, the header being line 1; Parquet: the data row) and the column.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError, Problem
+from ..units import UnitError, to_si
+
+__all__ = ["MeasuredRun", "CHANNELS", "read_measured"]
+
+#: Channel name -> dimension of :data:`flighttest.units.DIMENSIONS` ("" for a 0/1 flag).
+CHANNELS: dict[str, str] = {
+    "time": "time",
+    "lateral_deviation": "length",
+    "cas": "speed",
+    "ground_speed": "speed",
+    "heading": "angle",
+    "along_track": "length",
+    "yaw_rate": "angular_rate",
+    "roll": "angle",
+    "rudder": "angle",
+    "aileron": "angle",
+    "pedal_force": "force",
+    "engine_cut": "",
+}
+_REQUIRED = ("time", "lateral_deviation", "heading")
+_THRUST = re.compile(r"^thrust_[a-z][a-z0-9_]*$")
+_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\[([^\]]*)\])?\s*$")
+
+
+@dataclass(frozen=True)
+class MeasuredRun:
+    """One measured engine cut, SI (s, m, m/s, rad, rad/s, N); missing samples are NaN."""
+
+    file: str  #: the file as the user named it
+    time: np.ndarray  #: [s], in the file's time base
+    channels: dict[str, np.ndarray]  #: every contract channel present except time, SI
+    thrust: dict[str, np.ndarray] = field(default_factory=dict)  #: engine name -> thrust [N]
+    ignored: tuple[str, ...] = ()  #: header cells the contract does not name
+
+    def has(self, name: str) -> bool:
+        return name in self.channels
+
+    def cut_time(self) -> float | None:
+        """Time of the first sample flagged ``engine_cut`` [s], or None without the column."""
+        flag = self.channels.get("engine_cut")
+        if flag is None:
+            return None
+        on = np.flatnonzero(flag >= 0.5)
+        return float(self.time[on[0]]) if on.size else None
+
+
+def read_measured(path: str | Path, file: str | None = None) -> MeasuredRun:
+    """Read a measured-run file (CSV or Parquet by its extension) into SI.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    file : str, optional
+        How to name the file in messages (default: ``path`` as given).
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        The file cannot be read or breaks the contract (file, line, column, what was expected).
+    """
+    import pandas as pd
+
+    path = Path(path)
+    file = file or str(path)
+    parquet = path.suffix.lower() in (".parquet", ".pq")
+    if not path.is_file():
+        raise InputError.single(file, "measured-run file not found (or not a regular file)")
+    try:
+        if parquet:
+            frame = pd.read_parquet(path)
+            frame = frame.astype(str).where(frame.notna(), "")
+        else:
+            frame = pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True,
+                                encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError.single(file, f"the file is not UTF-8 text ({exc.reason} at byte {exc.start}): save it "
+                                      "as UTF-8", line=1) from None
+    except Exception as exc:  # pandas/pyarrow: ParserError, EmptyDataError, ArrowInvalid, ...
+        line = _line_in(str(exc))
+        raise InputError.single(file, f"cannot read the table: {exc}".strip(), line=line) from None
+    first = 1 if parquet else 2  # the line (CSV) or row (Parquet) of the first sample
+    where = "row" if parquet else "line"
+    columns, ignored, problems = _columns(list(frame.columns), file)
+    present = {name for name, _ in columns.values()}
+    missing = [n for n in _REQUIRED if n not in present]
+    if "cas" not in present and "ground_speed" not in present:
+        missing.append("cas or ground_speed")
+    if missing:
+        found = ", ".join(map(str, frame.columns)) or "none"
+        problems.append(Problem(file, 1, "", f"missing required column(s) {', '.join(missing)}; found: {found}"))
+    if problems:
+        raise InputError(problems)
+    if len(frame) < 2:
+        raise InputError.single(file, "expected at least two samples below the header", line=1)
+
+    values: dict[str, np.ndarray] = {}
+    for header, (name, factor) in columns.items():
+        text = frame[header].str.strip()
+        numbers = pd.to_numeric(text, errors="coerce").to_numpy(dtype=float)
+        bad = np.flatnonzero(np.isnan(numbers) & (text != "").to_numpy() | np.isinf(numbers))
+        if bad.size:
+            i = int(bad[0])
+            problems.append(Problem(file, i + first, header, f"expected a number, found {frame[header].iloc[i]!r}"
+                                    + (f" ({where} {i + first})" if parquet else "")))
+            continue
+        empty = np.flatnonzero(np.isnan(numbers))
+        if empty.size and (name in _REQUIRED or name in ("cas", "ground_speed")):
+            i = int(empty[0])
+            problems.append(Problem(file, i + first, header, "a required channel needs a value in every row"))
+            continue
+        values[name] = numbers * factor
+    if problems:
+        raise InputError(problems)
+    time = values.pop("time")
+    steps = np.flatnonzero(np.diff(time) <= 0.0)
+    if steps.size:
+        i = int(steps[0]) + 1
+        raise InputError.single(file, f"time must increase from sample to sample, found {time[i]:g} s after "
+                                      f"{time[i - 1]:g} s", field=_header_of(columns, "time"), line=i + first)
+    thrust = {name[len("thrust_"):]: values.pop(name) for name in list(values) if _THRUST.match(name)}
+    return MeasuredRun(file=file, time=time, channels=values, thrust=thrust, ignored=tuple(ignored))
+
+
+def _columns(headers: list, file: str) -> tuple[dict[str, tuple[str, float]], list[str], list[Problem]]:
+    """Header cell -> (channel name, factor to SI); the cells ignored; the problems."""
+    columns: dict[str, tuple[str, float]] = {}
+    ignored, problems, seen = [], [], {}
+    for header in headers:
+        match = _HEADER.match(str(header))
+        name = match.group(1).lower() if match else None
+        if name is None or (name not in CHANNELS and not _THRUST.match(name)):
+            ignored.append(str(header))
+            continue
+        if name in seen:
+            problems.append(Problem(file, 1, str(header), f"the channel {name!r} appears twice (also {seen[name]!r})"))
+            continue
+        seen[name] = str(header)
+        dimension = CHANNELS.get(name, "force")
+        unit = (match.group(2) or "").strip()
+        if not dimension:
+            if unit:
+                problems.append(Problem(file, 1, str(header), f"{name} is a 0/1 flag: give it without a unit"))
+            columns[header] = (name, 1.0)
+            continue
+        if not unit:
+            problems.append(Problem(file, 1, str(header), f"expected a unit in brackets, e.g. '{name} "
+                                                          f"[{_EXAMPLE_UNIT[dimension]}]'"))
+            continue
+        try:
+            columns[header] = (name, to_si(f"1 {unit}", dimension))
+        except UnitError as exc:
+            problems.append(Problem(file, 1, str(header), f"the unit [{unit}] does not fit {name}: {exc}"))
+    return columns, ignored, problems
+
+
+_EXAMPLE_UNIT = {"time": "s", "length": "m", "speed": "kt", "angle": "deg", "angular_rate": "deg/s", "force": "N"}
+
+
+def _header_of(columns: dict, name: str) -> str:
+    return next(h for h, (n, _) in columns.items() if n == name)
+
+
+def _line_in(message: str) -> int | None:
+    """The line number a pandas parser error names ("... in line 7 ..."), or None."""
+    match = re.search(r"line (\d+)", message)
+    return int(match.group(1)) if match else None

@@ -1,0 +1,210 @@
+"""Reduction of one measured engine cut: V_EF, t_pd, d_max, the parallel point, peak heading change.
+
+The measured deviation carries GPS noise (about 0.1 m) and a slow bias. The reduction
+(``docs/flights.md``):
+
+1. **Align at the cut**: times from the engine cut ``t_cut`` (file time base).
+2. **Resample** every channel onto a uniform grid at the median sample interval (linear
+   interpolation; the file's own samples when they are uniform).
+3. **Remove the pre-cut track**: a straight line fitted (least squares) to the deviation over the
+   :data:`PRE_CUT_WINDOW` before the cut is taken as the track the airplane would have kept; the
+   deviation is measured from it, toward the failed engine (``side`` x deviation). A constant GPS
+   bias, a slow drift and an airplane not exactly on the centerline or parallel to it at the cut
+   drop out; what remains is what the engine failure did, as the model computes it (the model
+   starts on the centerline, parallel to it). With less than one second of data before the cut
+   the deviation is measured from its value at the cut.
+4. **Smooth** with a Savitzky-Golay filter (cubic, :data:`SMOOTHING_WINDOW` wide; Savitzky & Golay
+   1964): it removes white noise while keeping a broad peak's height (a moving average flattens
+   it; the raw maximum of noisy data is biased high by about two noise deviations).
+5. **Parallel again** is the first peak of the smoothed deviation after the cut whose prominence
+   (:func:`scipy.signal.find_peaks`) exceeds :func:`hysteresis`: the path has turned back by more
+   than the noise can explain, so a noisy wiggle never makes a false early "parallel". d_max is
+   the vertex of a least-squares parabola through the samples around that peak (the smoothed
+   maximum itself is biased high by the noise it happens to catch). Without such a peak the path did not return to parallel in the
+   record: d_max is the largest deviation recorded and ``parallel`` is False.
+6. **t_pd** (when the file has ``rudder``): the first time after the cut at which the rudder (not
+   smoothed: a filter across the onset would move it earlier) has moved :func:`rudder_threshold` from its pre-cut mean toward recovery (trailing edge
+   toward the live engine). Through an actuator lag T_r this trails the pilot's input by about
+   T_r x threshold / peak rudder (under 10 ms for a 0.15 s lag and a 5 % threshold).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .measured import MeasuredRun
+
+__all__ = ["Reduction", "reduce_run", "hysteresis", "rudder_threshold", "PRE_CUT_WINDOW", "SMOOTHING_WINDOW"]
+
+#: Length of the record before the cut fitted as the pre-cut track [s].
+PRE_CUT_WINDOW = 5.0
+#: Width of the Savitzky-Golay window on the deviation [s] (at least 7 samples).
+SMOOTHING_WINDOW = 1.0
+#: Least fall of the deviation either side of its peak over which the peak's parabola is fitted [m].
+PEAK_DROP = 0.5
+
+
+@dataclass(frozen=True)
+class Reduction:
+    """What one measured cut shows, SI; times from the cut [s]."""
+
+    t_cut: float  #: time of the cut in the file's time base [s]
+    v_ef_cas: float | None  #: CAS at the cut [m/s] (None: the file has ground speed only)
+    ground_speed_at_cut: float | None  #: [m/s] (None: no ground_speed column)
+    t_pd: float | None  #: pilot delay from the rudder onset [s] (None: no rudder column)
+    d_max: float  #: largest deviation toward the failed engine until parallel (or in the record) [m]
+    t_dmax: float  #: time of d_max [s]
+    parallel: bool  #: the path returned parallel to the pre-cut track within the record
+    t_parallel: float | None  #: when it did [s]
+    x_parallel: float | None  #: distance along the runway from the cut to parallel [m] (None: not known)
+    d_max_record: float  #: largest deviation toward the failed engine anywhere after the cut [m]
+    peak_heading: float  #: largest heading change toward the failed engine until parallel [rad]
+    noise: float  #: standard deviation of the deviation about the pre-cut track [m] (0: not estimated)
+    pre_cut_drift: float  #: slope of the fitted pre-cut track, right positive [m/s]
+
+    def record(self) -> dict:
+        """Plain data (SI) for the stored flight record."""
+        return asdict(self)
+
+
+def hysteresis(noise: float) -> float:
+    """Drop of the smoothed deviation [m] that makes a peak a return to parallel: 0.2 m or 5 noise
+    deviations, whichever is larger (5 sigma of white noise is crossed by chance about once in
+    three million samples; 0.2 m is well below any deviation that matters against a 9 m limit)."""
+    return max(0.2, 5.0 * noise)
+
+
+def rudder_threshold(peak: float) -> float:
+    """Rudder travel [rad] that marks the pilot's reaction: 1 deg or 5 % of the peak, the larger."""
+    return max(math.radians(1.0), 0.05 * peak)
+
+
+class _Grid:
+    """A uniform time grid over a run (times from the cut) and the filters on it."""
+
+    def __init__(self, t: np.ndarray):
+        self.dt = float(np.median(np.diff(t)))
+        n0, n1 = math.ceil(t[0] / self.dt - 1e-9), math.floor(t[-1] / self.dt + 1e-9)
+        self.t = np.arange(n0, n1 + 1) * self.dt
+        self.source = t
+        self.cut = int(np.argmin(np.abs(self.t)))  # the sample at (or nearest after) the cut
+
+    def resample(self, x: np.ndarray) -> np.ndarray:
+        """``x`` (on the file's times) on the grid, linear between finite samples."""
+        ok = np.isfinite(x)
+        return np.interp(self.t, self.source[ok], x[ok]) if ok.sum() >= 2 else np.full(self.t.shape, np.nan)
+
+    def smooth(self, x: np.ndarray, seconds: float, order: int = 3) -> np.ndarray:
+        """Savitzky-Golay smoothing over about ``seconds`` (odd window, at least order + 2 samples)."""
+        from scipy.signal import savgol_filter
+
+        n = max(order + 2, int(round(seconds / self.dt))) | 1
+        if n > len(x):
+            n = len(x) if len(x) % 2 else len(x) - 1
+        return savgol_filter(x, n, order) if n > order else x
+
+
+def reduce_run(run: MeasuredRun, t_cut: float, side: float) -> Reduction:
+    """Reduce a measured engine cut.
+
+    Parameters
+    ----------
+    run : MeasuredRun
+        The measured run, SI.
+    t_cut : float
+        Time of the engine cut in the file's time base [s].
+    side : float
+        +1 when the failed engine is right of the plane of symmetry (the airplane deviates right),
+        -1 when left.
+
+    Raises
+    ------
+    ValueError
+        The cut is outside the record.
+    """
+    from scipy.signal import find_peaks
+
+    t = run.time - t_cut
+    if t[0] > 0.0 or t[-1] <= 0.0:
+        raise ValueError(f"the engine cut at {t_cut:g} s is outside the record ({run.time[0]:g} to {run.time[-1]:g} s)")
+    g = _Grid(t)
+    y = g.resample(run.channels["lateral_deviation"])
+    pre = (g.t >= -PRE_CUT_WINDOW) & (g.t <= 0.0)
+    noise, drift = 0.0, 0.0
+    if pre.sum() >= 5 and -g.t[pre][0] >= 1.0:
+        drift, offset = np.polyfit(g.t[pre], y[pre], 1)
+        track = offset + drift * g.t
+        noise = float(np.std(y[pre] - track[pre], ddof=2))
+    else:
+        track = np.full(g.t.shape, np.interp(0.0, g.t, y))
+    smooth = g.smooth(side * (y - track), SMOOTHING_WINDOW)
+    i0 = g.cut
+    peaks, _ = find_peaks(smooth[i0:], prominence=hysteresis(noise))
+    parallel = peaks.size > 0
+    i_par = i0 + int(peaks[0]) if parallel else len(g.t) - 1
+    i_max = i0 + int(np.argmax(smooth[i0:i_par + 1]))
+    d_max = _peak_value(g.t, side * (y - track), smooth, i_max, noise) if parallel else float(smooth[i_max])
+
+    psi = g.smooth(g.resample(run.channels["heading"]), SMOOTHING_WINDOW)
+    peak_heading = float(max((side * (psi[i0:i_par + 1] - psi[i0])).max(), 0.0))
+
+    def at_cut(name):
+        return float(g.smooth(g.resample(run.channels[name]), SMOOTHING_WINDOW, 2)[i0]) if run.has(name) else None
+
+    x_par = None
+    if parallel and run.has("along_track"):
+        x = g.resample(run.channels["along_track"])
+        x_par = float(x[i_par] - x[i0])
+    elif parallel and run.has("ground_speed"):
+        v = g.resample(run.channels["ground_speed"])
+        x_par = float(np.trapz(v[i0:i_par + 1], g.t[i0:i_par + 1]))
+    return Reduction(
+        t_cut=float(t_cut), v_ef_cas=at_cut("cas"), ground_speed_at_cut=at_cut("ground_speed"),
+        t_pd=_rudder_onset(run, g, side), d_max=max(d_max, 0.0), t_dmax=float(g.t[i_max]),
+        parallel=parallel, t_parallel=float(g.t[i_par]) if parallel else None, x_parallel=x_par,
+        d_max_record=float(max(smooth[i0:].max(), 0.0)), peak_heading=peak_heading, noise=noise,
+        pre_cut_drift=float(drift))
+
+
+def _peak_value(t: np.ndarray, e: np.ndarray, smooth: np.ndarray, i: int, noise: float) -> float:
+    """Height of the peak of the deviation ``e`` [m] near sample ``i``: the vertex of a least-squares
+    parabola through the raw samples around it (where the smoothed deviation is within
+    :data:`PEAK_DROP` or 5 noise deviations of its peak, at most 2 s either side), which averages
+    the noise over many samples instead of picking its largest excursion (the smoothed maximum is
+    biased high by about two deviations of the smoothed noise); the smoothed peak when the fit
+    has too few samples or its vertex falls outside them."""
+    drop = max(PEAK_DROP, 5.0 * noise)
+    lo = hi = i
+    while lo > 0 and smooth[lo - 1] >= smooth[i] - drop and t[i] - t[lo - 1] <= 2.0:
+        lo -= 1
+    while hi < len(t) - 1 and smooth[hi + 1] >= smooth[i] - drop and t[hi + 1] - t[i] <= 2.0:
+        hi += 1
+    if hi - lo < 6:
+        return float(smooth[i])
+    c2, c1, c0 = np.polyfit(t[lo:hi + 1] - t[i], e[lo:hi + 1], 2)
+    vertex = -c1 / (2.0 * c2) if c2 < 0.0 else np.inf
+    if not t[lo] - t[i] <= vertex <= t[hi] - t[i]:
+        return float(smooth[i])
+    return float(c0 - c1 * c1 / (4.0 * c2))
+
+
+def _rudder_onset(run: MeasuredRun, g: _Grid, side: float) -> float | None:
+    """Time after the cut of the rudder onset toward recovery [s] (:func:`rudder_threshold`), or None."""
+    if not run.has("rudder"):
+        return None
+    rudder = g.resample(run.channels["rudder"])
+    i0 = g.cut
+    pre = (g.t >= -PRE_CUT_WINDOW) & (g.t <= 0.0)
+    change = side * (rudder - (rudder[pre].mean() if pre.any() else rudder[i0]))
+    threshold = rudder_threshold(float(change[i0:].max()))
+    above = np.flatnonzero(change[i0:] >= threshold)
+    if not above.size:
+        return None
+    j = i0 + int(above[0])
+    if j == i0:
+        return 0.0
+    w = (threshold - change[j - 1]) / (change[j] - change[j - 1])
+    return float(g.t[j - 1] + w * g.dt)

@@ -1,0 +1,174 @@
+"""The measured-run file and the reduction of a flown cut, against synthetic cuts of known truth.
+
+``tests/data/flights/`` holds cuts made by ``make_flights.py`` from a perturbed twin jet with stated
+noise (GPS 0.1 m, a 0.4 m bias and a 0.01 m/s drift, ...); ``truth.json`` the perturbed model's own
+values. The tolerances are those the noise allows, well inside what matters against a 9 m limit.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from flighttest.errors import InputError
+from flighttest.flight import MeasuredRun, interpolate_vmcg, read_measured, reduce_run
+from flighttest.flight.vmcg import corrected_d_max
+
+FLIGHTS = Path(__file__).parents[1] / "data" / "flights"
+TRUTH = json.loads((FLIGHTS / "truth.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def reductions():
+    out = {}
+    for name in TRUTH["flights"]:
+        run = read_measured(FLIGHTS / name)
+        out[name] = reduce_run(run, run.cut_time(), side=+1.0)
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(TRUTH["flights"]))
+def test_reduction_recovers_the_true_cut(name, reductions):
+    r, true = reductions[name], TRUTH["flights"][name]
+    assert r.t_cut == pytest.approx(true["t_cut_s"], abs=1e-6)
+    assert r.v_ef_cas == pytest.approx(true["v_ef_mps"], abs=0.1)  # CAS noise 0.15 m/s per sample
+    assert r.d_max == pytest.approx(true["d_max_m"], abs=0.25)  # GPS noise 0.1 m, bias, drift
+    assert r.parallel
+    assert r.t_parallel == pytest.approx(true["t_parallel_s"], abs=0.3)  # the peak is flat: its time is loose
+    assert r.t_pd == pytest.approx(true["t_pd_s"], abs=0.03)
+    assert math.degrees(r.peak_heading) == pytest.approx(true["peak_heading_deg"], abs=0.1)
+    assert r.noise == pytest.approx(0.10, abs=0.03)
+
+
+def test_the_flight_test_vmcg_of_the_buildup_is_the_airplanes(reductions):
+    names = sorted(TRUTH["flights"])
+    result = interpolate_vmcg([reductions[n].v_ef_cas for n in names], [reductions[n].d_max for n in names], 9.0)
+    assert result.status == "ok"
+    assert result.V_mcg == pytest.approx(TRUTH["vmcg_true_mps"], abs=0.3)
+    assert result.bracket[0] < result.V_mcg < result.bracket[1]
+
+
+def _straight_run(y, t, **channels):
+    return MeasuredRun("synthetic", t, {"lateral_deviation": y, "heading": np.zeros_like(t),
+                                        "cas": np.full_like(t, 50.0), **channels})
+
+
+def test_noise_alone_never_makes_an_early_parallel():
+    """A slow excursion (peak 8 m at 6 s) under 0.3 m noise: no peak before the real one. (The peak
+    is flat, 0.55 m/s^2 curvature: its time is known to about half a second; a false "parallel"
+    from the noise would come in the first seconds, on the rising side.)"""
+    rng = np.random.default_rng(1)
+    t = np.arange(-5.0, 12.0, 0.05)
+    true = np.where(t > 0, 8.0 * np.sin(np.clip(t, 0, 12) * math.pi / 12.0) ** 2, 0.0)
+    found = []
+    for _ in range(20):
+        r = reduce_run(_straight_run(true + 0.3 * rng.standard_normal(t.size), t), 0.0, +1.0)
+        assert r.parallel and r.t_parallel == pytest.approx(6.0, abs=1.0)
+        found.append(r.d_max)
+    # Each within 3 sigma (mostly the pre-cut track's slope extrapolated 6 s), and unbiased.
+    assert np.max(np.abs(np.array(found) - 8.0)) < 0.5
+    assert np.mean(found) == pytest.approx(8.0, abs=0.1)
+
+
+def test_a_path_still_diverging_at_the_end_is_not_parallel():
+    t = np.arange(-3.0, 8.0, 0.05)
+    r = reduce_run(_straight_run(np.where(t > 0, 0.5 * t * t, 0.0), t), 0.0, -1.0 * -1.0)
+    assert not r.parallel and r.t_parallel is None
+    assert r.d_max == pytest.approx(0.5 * 7.95**2, rel=0.01)
+
+
+def test_a_left_engine_cut_counts_deviation_to_the_left():
+    t = np.arange(-3.0, 10.0, 0.05)
+    y = np.where(t > 0, -6.0 * np.sin(np.clip(t, 0, 10) * math.pi / 10.0) ** 2, 0.0)
+    assert reduce_run(_straight_run(y, t), 0.0, -1.0).d_max == pytest.approx(6.0, abs=0.05)
+    assert reduce_run(_straight_run(y, t), 0.0, +1.0).d_max == pytest.approx(0.0, abs=0.05)
+
+
+def test_rudder_onset_is_the_pilots_delay():
+    t = np.arange(-3.0, 10.0, 0.02)
+    y = np.where(t > 0, 5.0 * np.sin(np.clip(t, 0, 10) * math.pi / 10.0) ** 2, 0.0)
+    lag = 0.15
+    rudder = np.where(t > 1.2, math.radians(30.0) * (1.0 - np.exp(-(t - 1.2) / lag)), 0.0)
+    r = reduce_run(_straight_run(y, t, rudder=rudder), 0.0, +1.0)
+    # 5 % of 30 deg (1.5 deg) through a 0.15 s lag: 0.15 ln(1/0.95) = 7.7 ms after the input
+    assert r.t_pd == pytest.approx(1.2 + lag * math.log(1 / 0.95), abs=0.01)
+
+
+@pytest.mark.parametrize("v, d, status, expected", [
+    ([50, 52, 54, 56], [12.0, 10.0, 8.0, 6.0], "ok", 53.0),
+    ([56, 50, 54, 52], [6.0, 12.0, 8.0, 10.0], "ok", 53.0),  # order does not matter
+    ([50, 52, 54, 56], [12.0, 8.5, 9.5, 6.0], "ok", 54 + 0.5 / 3.5 * 2),  # the fastest exceedance governs
+    ([50, 52], [8.0, 7.0], "below_flown_range", None),
+    ([50, 52], [10.0, 9.5], "above_flown_range", None),
+    ([], [], "no_cuts", None),
+])
+def test_interpolation_at_the_limit_never_extrapolates(v, d, status, expected):
+    result = interpolate_vmcg(v, d, 9.0)
+    assert result.status == status
+    assert result.V_mcg == (pytest.approx(expected) if expected is not None else None)
+
+
+def test_correction_adds_the_models_increment():
+    assert corrected_d_max(8.0, model_flown=7.0, model_standard=9.5) == pytest.approx(10.5)
+
+
+def _write(tmp_path, text, name="cut.csv"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def _problem(path):
+    with pytest.raises(InputError) as info:
+        read_measured(path)
+    assert len(info.value.problems) >= 1
+    return info.value.problems[0]
+
+
+def test_a_missing_required_column_names_the_columns_found(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation [m],cas [kt]\n0,0,100\n0.1,0,100\n"))
+    assert "heading" in p.message and "found: time [s], lateral_deviation [m], cas [kt]" in p.message
+    assert p.line == 1
+
+
+def test_a_wrong_unit_names_the_column(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation [kt],cas [kt],heading [deg]\n0,0,100,0\n0.1,0,100,0\n"))
+    assert p.field == "lateral_deviation [kt]" and "length" in p.message
+
+
+def test_a_missing_unit_says_how_to_write_it(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation,cas [kt],heading [deg]\n0,0,100,0\n0.1,0,100,0\n"))
+    assert "lateral_deviation [m]" in p.message
+
+
+def test_a_bad_cell_names_its_line_and_column(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation [m],cas [kt],heading [deg]\n"
+                                  "0,0,100,0\n0.1,0,100,0\n0.2,1;5,100,0\n"))
+    assert (p.line, p.field) == (4, "lateral_deviation [m]") and "'1;5'" in p.message
+
+
+def test_time_must_increase(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation [m],cas [kt],heading [deg]\n"
+                                  "0,0,100,0\n0.1,0,100,0\n0.1,0,100,0\n"))
+    assert p.line == 4 and "increase" in p.message
+
+
+def test_a_ragged_row_names_its_line(tmp_path):
+    p = _problem(_write(tmp_path, "time [s],lateral_deviation [m],cas [kt],heading [deg]\n"
+                                  "0,0,100,0\n0.1,0,100,0,7\n"))
+    assert p.line == 3
+
+
+def test_names_are_matched_case_insensitively_and_units_converted(tmp_path):
+    run = read_measured(_write(tmp_path, "Time [ms],Lateral_Deviation [ft],GROUND_SPEED [km/h],Heading [deg],"
+                                         "thrust_left [lbf],note\n0,10,36,1,1000,a\n100,20,72,2,1000,b\n"))
+    assert run.time[1] == pytest.approx(0.1)
+    assert run.channels["lateral_deviation"][0] == pytest.approx(3.048)
+    assert run.channels["ground_speed"][1] == pytest.approx(20.0)
+    assert run.channels["heading"][1] == pytest.approx(math.radians(2))
+    assert run.thrust["left"][0] == pytest.approx(4448.22, rel=1e-5)
+    assert run.ignored == ("note",)
