@@ -22,10 +22,11 @@ The measured deviation carries GPS noise (about 0.1 m) and a slow bias. The redu
    the vertex of a least-squares parabola through the samples around that peak (the smoothed
    maximum itself is biased high by the noise it happens to catch). Without such a peak the path did not return to parallel in the
    record: d_max is the largest deviation recorded and ``parallel`` is False.
-6. **t_pd** (when the file has ``rudder``): the first time after the cut at which the rudder (not
-   smoothed: a filter across the onset would move it earlier) has moved :func:`rudder_threshold` from its pre-cut mean toward recovery (trailing edge
-   toward the live engine). Through an actuator lag T_r this trails the pilot's input by about
-   T_r x threshold / peak rudder (under 10 ms for a 0.15 s lag and a 5 % threshold).
+6. **t_pd** (when the file has ``rudder``): the rudder onset toward recovery (trailing edge toward
+   the live engine), from the rudder as recorded (a filter across the onset would move it): where
+   the line through its 10 % and 30 % points of peak travel meets its pre-cut mean. d_max grows
+   by about 20 m per second of t_pd near V_MCG, so 10 ms matter (0.2 m); for a step through a
+   first-order lag T_r this is 0.02 T_r early (3 ms for 0.15 s).
 """
 
 from __future__ import annotations
@@ -192,19 +193,29 @@ def _peak_value(t: np.ndarray, e: np.ndarray, smooth: np.ndarray, i: int, noise:
 
 
 def _rudder_onset(run: MeasuredRun, g: _Grid, side: float) -> float | None:
-    """Time after the cut of the rudder onset toward recovery [s] (:func:`rudder_threshold`), or None."""
+    """Time after the cut of the rudder onset toward recovery [s], or None (no rudder column, or the
+    rudder never moves :func:`rudder_threshold` toward recovery).
+
+    The onset is where the line through the first samples at 10 % and 30 % of the peak travel
+    meets the pre-cut mean: exact for a ramp, and for a step through a first-order lag 0.02 T_r
+    early (a threshold crossing alone would be T_r ln(1 / (1 - threshold / peak)) late).
+    """
     if not run.has("rudder"):
         return None
     rudder = g.resample(run.channels["rudder"])
     i0 = g.cut
     pre = (g.t >= -PRE_CUT_WINDOW) & (g.t <= 0.0)
-    change = side * (rudder - (rudder[pre].mean() if pre.any() else rudder[i0]))
-    threshold = rudder_threshold(float(change[i0:].max()))
-    above = np.flatnonzero(change[i0:] >= threshold)
-    if not above.size:
+    change = side * (rudder - (rudder[pre].mean() if pre.any() else rudder[i0]))[i0:]
+    peak = float(change.max())
+    if peak < rudder_threshold(peak):
         return None
-    j = i0 + int(above[0])
-    if j == i0:
-        return 0.0
-    w = (threshold - change[j - 1]) / (change[j] - change[j - 1])
-    return float(g.t[j - 1] + w * g.dt)
+
+    def crossing(level):
+        j = int(np.argmax(change >= level))
+        if j == 0:
+            return 0.0
+        return (j - 1 + (level - change[j - 1]) / (change[j] - change[j - 1])) * g.dt
+
+    t10, t30 = crossing(0.1 * peak), crossing(0.3 * peak)
+    onset = t10 - 0.1 * peak * (t30 - t10) / (0.2 * peak) if t30 > t10 else t10
+    return float(g.t[i0] + max(onset, 0.0))

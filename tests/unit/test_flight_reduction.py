@@ -39,7 +39,7 @@ def test_reduction_recovers_the_true_cut(name, reductions):
     assert r.d_max == pytest.approx(true["d_max_m"], abs=0.25)  # GPS noise 0.1 m, bias, drift
     assert r.parallel
     assert r.t_parallel == pytest.approx(true["t_parallel_s"], abs=0.3)  # the peak is flat: its time is loose
-    assert r.t_pd == pytest.approx(true["t_pd_s"], abs=0.03)
+    assert r.t_pd == pytest.approx(true["t_pd_s"], abs=0.005)
     assert math.degrees(r.peak_heading) == pytest.approx(true["peak_heading_deg"], abs=0.1)
     assert r.noise == pytest.approx(0.10, abs=0.03)
 
@@ -94,8 +94,15 @@ def test_rudder_onset_is_the_pilots_delay():
     lag = 0.15
     rudder = np.where(t > 1.2, math.radians(30.0) * (1.0 - np.exp(-(t - 1.2) / lag)), 0.0)
     r = reduce_run(_straight_run(y, t, rudder=rudder), 0.0, +1.0)
-    # 5 % of 30 deg (1.5 deg) through a 0.15 s lag: 0.15 ln(1/0.95) = 7.7 ms after the input
-    assert r.t_pd == pytest.approx(1.2 + lag * math.log(1 / 0.95), abs=0.01)
+    # the line through the 10 % and 30 % points meets the baseline 0.021 T_r before the input
+    assert r.t_pd == pytest.approx(1.2 - 0.021 * lag, abs=0.002)
+
+
+def test_rudder_onset_of_a_ramp_is_exact():
+    t = np.arange(-3.0, 10.0, 0.02)
+    y = np.where(t > 0, 5.0 * np.sin(np.clip(t, 0, 10) * math.pi / 10.0) ** 2, 0.0)
+    rudder = -np.clip((t - 0.8) * 1.0, 0.0, math.radians(25.0))  # left engine: trailing edge right
+    assert reduce_run(_straight_run(-y, t, rudder=rudder), 0.0, -1.0).t_pd == pytest.approx(0.8, abs=1e-6)
 
 
 @pytest.mark.parametrize("v, d, status, expected", [
