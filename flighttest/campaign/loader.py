@@ -14,6 +14,7 @@ from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand
+from .flights import Flight, make_flights
 from .identity import file_sha256
 from .points import TestPoint, make_points
 from .schema import FORMAT, CampaignFile
@@ -33,6 +34,7 @@ class Campaign:
     points: tuple[TestPoint, ...]
     campaign_sha256: str  #: of the campaign file's bytes
     aircraft_sha256: str  #: of the aircraft file's bytes
+    flights: tuple[Flight, ...] = ()  #: flown engine cuts to review, in file order
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -75,14 +77,16 @@ def load_campaign(path: str | Path) -> Campaign:
                          + aircraft_problems) from None
     if aircraft_problems:
         raise InputError(aircraft_problems)
-    if not spec.points and not spec.matrices:
-        raise InputError.single(file, "the campaign has no points: give 'points' or 'matrices'", line=line_of(root, ()))
+    if not spec.points and not spec.matrices and not spec.flights:
+        raise InputError.single(file, "the campaign has no points: give 'points', 'matrices' or 'flights'",
+                                line=line_of(root, ()))
 
     rows, problems = expand(spec, data, root, file)
     defaults = {k: v for k, v in spec.defaults.model_dump().items() if v is not None}
     points, point_problems = make_points(rows, defaults, aircraft, file, root)
-    if problems or point_problems:
-        raise InputError(problems + point_problems)
+    flights, flight_problems = make_flights(spec.flights, data, root, file, path.parent, defaults, aircraft)
+    if problems or point_problems or flight_problems:
+        raise InputError(problems + point_problems + flight_problems)
     return Campaign(
         path=path,
         title=spec.title,
@@ -92,6 +96,7 @@ def load_campaign(path: str | Path) -> Campaign:
         points=tuple(points),
         campaign_sha256=file_sha256(path),
         aircraft_sha256=file_sha256(aircraft_path),
+        flights=tuple(flights),
     )
 
 

@@ -18,7 +18,8 @@ from ..conditions import INTEGRATION_STEP_BOUNDS
 from ..quantities import QuantitySpec
 from .expansion import expand_range
 
-__all__ = ["FORMAT", "CONDITION_SPECS", "CONDITION_KINDS", "Reference", "PointSpec", "MatrixSpec", "CampaignFile"]
+__all__ = ["FORMAT", "CONDITION_SPECS", "CONDITION_KINDS", "Reference", "PointSpec", "MatrixSpec", "FlightSpec",
+           "CampaignFile"]
 
 FORMAT = "flighttest-campaign/1"
 
@@ -177,6 +178,19 @@ class MatrixSpec(_MatrixAxes):
     label: str | None = None
 
 
+_CUT_TIME = QuantitySpec("time", expected="the time of the engine cut in the file's time base such as '5.0 s'")
+
+
+class FlightSpec(_Conditions):
+    """One flown engine cut as written (:mod:`flighttest.campaign.flights`): its measured-run file
+    and the as-flown conditions (SI after validation)."""
+
+    file: Annotated[str, Field(min_length=1)]  #: measured-run file, relative to the campaign file
+    label: str | None = None
+    group: str | None = None  #: cuts with the same group are interpolated together
+    engine_cut_time: _scalar(_CUT_TIME) | None = None  #: [s] in the file's time base
+
+
 class CampaignFile(_Model):
     """The campaign file as written."""
 
@@ -187,3 +201,4 @@ class CampaignFile(_Model):
     defaults: _Conditions = _Conditions()
     points: list[PointSpec] = []
     matrices: list[MatrixSpec] = []
+    flights: list[FlightSpec] = []  #: flown engine cuts to review against the model

@@ -54,7 +54,8 @@ class GroupVmcg:
     measured: FlightVmcg  #: from the measured d_max
     corrected: FlightVmcg  #: from the d_max corrected to standard conditions
     predicted: VmcgResult  #: the model's V_MCG at the standard conditions
-    standard: GroundConditions
+    standard: GroundConditions  #: the group's standard conditions (its first cut's, zero wind, standard t_pd)
+    curve: tuple[tuple[float, float], ...]  #: the model's (V_EF [m/s], d_max [m]) at ``standard``
 
 
 def standard_conditions(conditions: GroundConditions, t_pd: float) -> GroundConditions:
@@ -103,15 +104,20 @@ def review_flight(aircraft: Aircraft, run: MeasuredRun, conditions: GroundCondit
     return FlightReview(label, engine, conditions, source, reduction, v_ef, flown, standard, corrected)
 
 
-def review_group(aircraft: Aircraft, group: str, reviews: Sequence[FlightReview], standard_t_pd: float) -> GroupVmcg:
-    """The flight-test V_MCG of ``reviews`` (one group), and the model's at the standard conditions
-    of the group's first cut."""
-    from ..ground import find_vmcg
+def review_group(aircraft: Aircraft, group: str, v_ef: Sequence[float], d_measured: Sequence[float],
+                 d_corrected: Sequence[float], standard: GroundConditions, curve_margin: float = 5.0,
+                 curve_step: float = 0.5) -> GroupVmcg:
+    """The flight-test V_MCG of one group of cuts at ``v_ef`` [m/s] with measured and corrected
+    d_max [m], the model's V_MCG at ``standard`` (the group's standard conditions, an engine name),
+    and the model's d_max against V_EF there, from ``curve_margin`` [m/s] below the slowest cut to
+    as much above the fastest, every ``curve_step`` [m/s]."""
+    import numpy as np
 
-    limit = reviews[0].conditions.deviation_limit
-    v = [r.v_ef for r in reviews]
-    measured = interpolate_vmcg(v, [r.reduction.d_max for r in reviews], limit)
-    corrected = interpolate_vmcg(v, [r.d_max_corrected for r in reviews], limit)
-    standard = dataclasses.replace(standard_conditions(reviews[0].conditions, standard_t_pd),
-                                   failed_engine=reviews[0].failed_engine)
-    return GroupVmcg(group, measured, corrected, find_vmcg(aircraft, standard), standard)
+    from ..ground import find_vmcg, simulate_engine_failure
+
+    limit = standard.deviation_limit
+    speeds = np.arange(min(v_ef) - curve_margin, max(v_ef) + curve_margin + 1e-9, curve_step)
+    curve = tuple((float(v), float(simulate_engine_failure(aircraft, standard, float(v), keep_history=False)
+                                   .summary.d_max)) for v in speeds if v > 0.0)
+    return GroupVmcg(group, interpolate_vmcg(v_ef, d_measured, limit), interpolate_vmcg(v_ef, d_corrected, limit),
+                     find_vmcg(aircraft, standard), standard, curve)

@@ -28,6 +28,7 @@ from ..campaign import Campaign
 from ..evaluate import evaluate_point
 from ..errors import InputError
 from ..store import MANIFEST_FORMAT, RunDirectory
+from .flights import review_flights
 from .batches import Evaluator, make_batches, run_batch, stored_or_failed
 from .executors import Executor, LocalExecutor
 from .progress import make_progress
@@ -154,6 +155,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
             "versions": _versions(),
             "physics_sha256": sources.physics_digest(),  # the code the input hashes key on
             "input_hashes": {p.point_id: p.input_hash for p in campaign.points},  # campaign order
+            "flight_hashes": {f.flight_id: f.input_hash for f in campaign.flights},  # campaign order
             "runs": list((previous or {}).get("runs", [])),
         }
         batches = make_batches(todo, executor.workers, batch_size)
@@ -179,6 +181,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                 progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
     ordered = [records[p.point_id] for p in campaign.points]
     run.write_results(ordered)
+    review_flights(campaign, run, resume=resume)
     merging = None
     if rerun:
         from ..rerunlog import merge_parts

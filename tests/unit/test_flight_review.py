@@ -8,12 +8,13 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from flighttest.aircraft import load_aircraft
 from flighttest.conditions import GroundConditions
 from flighttest.flight import read_measured
-from flighttest.flight.review import review_flight, review_group
+from flighttest.flight.review import review_flight, review_group, standard_conditions
 from flighttest.ground import find_vmcg
 
 ROOT = Path(__file__).parents[2]
@@ -56,12 +57,17 @@ def test_simulation_assisted_reduction_recovers_the_airplanes_vmcg_at_another_de
     """Cuts flown at t_pd 1.0 s, corrected by the (imperfect) model to 1.2 s: the flight-test V_MCG
     is the flown airplane's own V_MCG at 1.2 s, which the prediction misses by about 0.4 m/s."""
     aircraft, reviews = _reviews(1.2)
-    group = review_group(aircraft, "all", reviews, 1.2)
+    standard = standard_conditions(reviews[0].conditions, 1.2)
+    group = review_group(aircraft, "all", [r.v_ef for r in reviews], [r.reduction.d_max for r in reviews],
+                         [r.d_max_corrected for r in reviews], standard)
     true = find_vmcg(_flown_airplane(), GroundConditions(mass=60000.0, cg=0.25, t_pd=1.2, failed_engine="right"))
     assert group.corrected.status == "ok"
     assert group.corrected.V_mcg == pytest.approx(true.V_mcg, abs=0.3)
     assert group.measured.V_mcg == pytest.approx(TRUTH["vmcg_true_mps"], abs=0.3)  # as flown, t_pd 1.0 s
     assert group.predicted.V_mcg is not None and group.standard.t_pd == 1.2 and group.standard.wind_speed == 0.0
+    # the model's curve crosses the limit at its own V_MCG
+    v, d = zip(*group.curve)
+    assert np.interp(9.0, d[::-1], v[::-1]) == pytest.approx(group.predicted.V_mcg, abs=0.3)
 
 
 def test_ground_speed_alone_gives_v_ef_through_the_wind():

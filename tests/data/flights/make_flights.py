@@ -1,11 +1,14 @@
-"""Make the synthetic measured engine cuts of ``tests/data/flights/`` (run from the repository root).
+"""Make the synthetic measured engine cuts of ``tests/data/flights/`` and of the example campaign
+``campaigns/flight-review-example.yaml`` (``campaigns/flights/``); run from the repository root::
 
     python tests/data/flights/make_flights.py
 
 "The airplane flown" is the example twin jet (``campaigns/aircraft/twinjet.yaml``) with perturbed
 data, so that the model of the campaign is not the airplane that made the data: rudder power
 ``C_n_dr`` x 0.93, ``C_Y_dr`` x 0.93, spool-down time constant 0.7 s instead of 0.6 s. Conditions:
-60 t, CG 25 % MAC, sea level ISA, t_pd 1 s, no wind; cuts from 116 kt down to 98 kt CAS.
+60 t, CG 25 % MAC, sea level ISA, t_pd 1 s, no wind (the tests); the example's the same with
+a 6 kt wind from 60 deg right of the runway heading, toward the failed (right) engine's side.
+Cuts from 116 kt down to 98 kt CAS.
 
 Each cut is simulated to V_R with the model's pilot (``end="rotation"``), cut 4 s after completed
 recovery, preceded by 6 s of straight acceleration on the centerline, and sampled at 20 Hz (one
@@ -35,7 +38,10 @@ HERE = Path(__file__).parent
 ROOT = HERE.parents[2]
 CUTS_KT = (116.0, 112.0, 108.0, 105.0, 102.0, 98.0)
 PRE_CUT = 6.0
-CONDITIONS = GroundConditions(mass=60000.0, cg=0.25, t_pd=1.0)
+CONDITIONS = GroundConditions(mass=60000.0, cg=0.25, t_pd=1.0, failed_engine="right")
+#: The example campaign's cuts: a crosswind from the failed engine's side.
+EXAMPLE = GroundConditions(mass=60000.0, cg=0.25, t_pd=1.0, failed_engine="right", wind_speed=6 * KNOT,
+                           wind_from=math.radians(60.0))
 #: file name -> (unit of deviation, of speed, of angles, with ground speed, rate [Hz], format)
 STYLES = (
     ("m", "kt", "deg", True, 20.0, "csv"),
@@ -57,9 +63,10 @@ def flown_airplane() -> Aircraft:
     return Aircraft.model_validate(data)
 
 
-def measured_frame(aircraft: Aircraft, v_kt: float, style, rng: np.random.Generator) -> tuple[pd.DataFrame, dict]:
+def measured_frame(aircraft: Aircraft, conditions: GroundConditions, v_kt: float, style,
+                   rng: np.random.Generator) -> tuple[pd.DataFrame, dict]:
     dev_unit, speed_unit, angle_unit, with_gs, rate, _ = style
-    run = simulate_engine_failure(aircraft, CONDITIONS, v_kt * KNOT, end="rotation")
+    run = simulate_engine_failure(aircraft, conditions, v_kt * KNOT, end="rotation")
     h, s = run.history, run.summary
     t_end = min(h.t[-1], (s.t_recovered if s.t_recovered is not None else h.t[-1]) + 4.0)
     accel = (h.V[1] - h.V[0]) / (h.t[1] - h.t[0])
@@ -98,27 +105,35 @@ def measured_frame(aircraft: Aircraft, v_kt: float, style, rng: np.random.Genera
     truth = {"v_ef_mps": v_kt * KNOT, "t_cut_s": t0, "d_max_m": s.d_max, "t_parallel_s": s.t_parallel,
              "outcome": s.outcome, "peak_heading_deg": math.degrees(float(np.max(h.psi[h.t <= (s.t_parallel or
                                                                                     h.t[-1])]))),
-             "t_pd_s": CONDITIONS.t_pd}
+             "t_pd_s": conditions.t_pd}
     return pd.DataFrame(cols), truth
+
+
+def write_set(folder: Path, conditions: GroundConditions, rng: np.random.Generator) -> dict:
+    """The cuts of one data set into ``folder``, and their truth."""
+    aircraft = flown_airplane()
+    truth = {"conditions": {"weight_kg": conditions.mass, "cg": conditions.cg, "t_pd_s": conditions.t_pd,
+                            "wind_speed_mps": conditions.wind_speed, "wind_from_deg": math.degrees(conditions.wind_from)},
+             "flights": {}}
+    for i, (v_kt, style) in enumerate(zip(CUTS_KT, STYLES), start=1):
+        frame, true = measured_frame(aircraft, conditions, v_kt, style, rng)
+        name = f"cut-{i:02d}.{style[5]}"
+        if style[5] == "parquet":
+            frame.to_parquet(folder / name, index=False)
+        else:
+            frame.to_csv(folder / name, index=False, float_format="%.6f")
+        truth["flights"][name] = true
+    truth["vmcg_true_mps"] = find_vmcg(aircraft, conditions).V_mcg
+    return truth
 
 
 def main() -> None:
     rng = np.random.default_rng(20261215)
-    aircraft = flown_airplane()
-    truth = {"conditions": {"weight_kg": CONDITIONS.mass, "cg": CONDITIONS.cg, "t_pd_s": CONDITIONS.t_pd},
-             "flights": {}}
-    for i, (v_kt, style) in enumerate(zip(CUTS_KT, STYLES), start=1):
-        frame, true = measured_frame(aircraft, v_kt, style, rng)
-        name = f"cut-{i:02d}.{style[5]}"
-        if style[5] == "parquet":
-            frame.to_parquet(HERE / name, index=False)
-        else:
-            frame.to_csv(HERE / name, index=False, float_format="%.6f")
-        truth["flights"][name] = true
-    result = find_vmcg(aircraft, CONDITIONS)
-    truth["vmcg_true_mps"] = result.V_mcg
+    truth = write_set(HERE, CONDITIONS, rng)
     (HERE / "truth.json").write_text(json.dumps(truth, indent=2) + "\n")
-    print(json.dumps(truth, indent=2))
+    example = ROOT / "campaigns" / "flights"
+    example.mkdir(exist_ok=True)
+    write_set(example, EXAMPLE, rng)
 
 
 if __name__ == "__main__":

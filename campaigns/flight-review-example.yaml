@@ -1,0 +1,30 @@
+# Review of a flown V_MCG build-up (synthetic data): six engine cuts of the twin jet, right engine,
+# from 116 kt down to 98 kt, flown with a 6 kt wind from 60 deg right of the runway heading.
+# Each cut is reduced (d_max, parallel point, t_pd from the rudder onset), predicted by the model
+# at its as-flown conditions, corrected to standard conditions (zero wind, t_pd 1 s) and the
+# build-up interpolated to a flight-test V_MCG. The measured files were made by
+# tests/data/flights/make_flights.py from a perturbed airplane, so the model is not the airplane.
+format: flighttest-campaign/1
+title: Flight review example - twin jet V_MCG build-up
+description: >
+  Six synthetic engine cuts (right engine) at 60 t, CG 25 % MAC, sea level, in a 6 kt wind from
+  60 deg right, reviewed against the model and reduced to a flight-test V_MCG.
+aircraft: aircraft/twinjet.yaml
+
+defaults:
+  weight: 60 t
+  cg: 25 %
+  t_pd: 1 s                 # the standard delay the cuts are corrected to
+  failed_engine: right
+
+points:                     # the prediction at the standard conditions
+  - kind: vmcg
+    label: prediction, standard conditions
+
+flights:
+  - {file: flights/cut-01.csv,     label: cut 1, wind_speed: 6 kt, wind_from: 60 deg}
+  - {file: flights/cut-02.csv,     label: cut 2, wind_speed: 6 kt, wind_from: 60 deg}
+  - {file: flights/cut-03.csv,     label: cut 3, wind_speed: 6 kt, wind_from: 60 deg}
+  - {file: flights/cut-04.parquet, label: cut 4, wind_speed: 6 kt, wind_from: 60 deg}
+  - {file: flights/cut-05.csv,     label: cut 5, wind_speed: 6 kt, wind_from: 60 deg}
+  - {file: flights/cut-06.csv,     label: cut 6, wind_speed: 6 kt, wind_from: 60 deg}

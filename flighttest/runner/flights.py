@@ -1,0 +1,182 @@
+"""The flown cuts of a run: each reviewed against the model, stored, and tabulated.
+
+Run in the main process after the points (a cut costs two engine-failure runs, a group one V_MCG
+search and its d_max curve: milliseconds each). For each flight, ``OUT/flights/<flight_id>.json``
+holds its record, ``<flight_id>.measured.parquet`` the measured channels (SI, time from the cut)
+and ``<flight_id>.predicted.parquet`` the model's run as flown; ``--resume`` reuses a record whose
+input hash matches. Then ``OUT/flights.csv`` (one row per flight) and ``OUT/flight_vmcg.csv`` (one
+row per group) are written. A flight the model cannot run is an ``error`` row with its message; it
+stops nothing else.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..columns import conditions_record
+from ..store import atomic_write, jsonable
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from ..campaign import Campaign
+    from ..campaign.flights import Flight
+    from ..store import RunDirectory
+
+__all__ = ["review_flights", "FLIGHT_COLUMNS", "GROUP_COLUMNS"]
+
+#: Columns of ``flights.csv``.
+FLIGHT_COLUMNS = ("flight_id", "label", "group", "file", "status", "failed_engine", "v_ef_mps", "v_ef_kt", "t_pd_s",
+                  "t_pd_source", "d_max_m", "d_max_predicted_m", "d_max_difference_m", "d_max_corrected_m",
+                  "t_parallel_s", "t_parallel_predicted_s", "t_parallel_difference_s", "x_parallel_m",
+                  "peak_heading_deg", "peak_heading_predicted_deg", "parallel", "noise_m", "message")
+#: Columns of ``flight_vmcg.csv``.
+GROUP_COLUMNS = ("group", "cuts", "failed_engine", "v_ef_low_mps", "v_ef_high_mps", "status_measured",
+                 "vmcg_measured_mps", "vmcg_measured_kt", "status_corrected", "vmcg_corrected_mps",
+                 "vmcg_corrected_kt", "vmcg_predicted_mps", "vmcg_predicted_kt", "vmcg_predicted_status",
+                 "standard_t_pd_s", "weight_kg", "deviation_limit_m")
+
+_KNOT = 1852.0 / 3600.0
+
+
+def _kt(v):
+    return None if v is None else v / _KNOT
+
+
+def _peak_heading(history, t_until, side) -> float:
+    """Largest heading change toward the failed engine [deg] up to ``t_until`` [s] (None: the run)."""
+    keep = history.t <= (t_until if t_until is not None else history.t[-1])
+    return math.degrees(max(float(np.max(side * history.psi[keep])), 0.0))
+
+
+def _review(campaign: Campaign, flight: Flight, run: RunDirectory) -> dict:
+    """The record of one flight, its measured and predicted histories written beside it."""
+    from ..flight.review import review_flight
+
+    base = {"flight_id": flight.flight_id, "label": flight.label, "group": flight.group, "file": flight.file,
+            "source": flight.source, "input_hash": flight.input_hash,
+            "conditions": conditions_record("vmcg", flight.conditions)}
+    try:
+        review = review_flight(campaign.aircraft, flight.run, flight.conditions, label=flight.label,
+                               t_cut=flight.t_cut, t_pd_given=flight.t_pd_given, standard_t_pd=flight.standard_t_pd)
+    except (ValueError, FloatingPointError, ArithmeticError) as exc:
+        return {**base, "status": "error", "error": f"{type(exc).__name__}: {exc}"}
+    side = math.copysign(1.0, next(e.lateral for e in campaign.aircraft.engines if e.name == review.failed_engine))
+    predicted = review.predicted.summary
+    measured = {"time_s": flight.run.time - flight.t_cut,
+                **{f"{k}_si": v for k, v in flight.run.channels.items()},
+                **{f"thrust_{k}_si": v for k, v in flight.run.thrust.items()}}
+    _write_parquet(run.path / "flights" / f"{flight.flight_id}.measured.parquet", measured)
+    _write_frame(run.path / "flights" / f"{flight.flight_id}.predicted.parquet", review.predicted.history.to_frame())
+    return {**base, "status": "ok", "failed_engine": review.failed_engine, "side": side,
+            "conditions": conditions_record("vmcg", review.conditions), "t_pd_s": review.conditions.t_pd,
+            "t_pd_source": review.t_pd_source, "v_ef_mps": review.v_ef, "reduction": review.reduction.record(),
+            "predicted": predicted.to_dict(), "standard": review.standard.summary.to_dict(),
+            "d_max_corrected_m": review.d_max_corrected,
+            "peak_heading_predicted_deg": _peak_heading(review.predicted.history, predicted.t_parallel, side),
+            "standard_conditions": dataclasses.asdict(dataclasses.replace(
+                review.conditions, wind_speed=0.0, wind_from=0.0, t_pd=flight.standard_t_pd,
+                failed_engine=review.failed_engine))}
+
+
+def _write_parquet(path, columns: dict) -> None:
+    import pandas as pd
+
+    _write_frame(path, pd.DataFrame(columns))
+
+
+def _write_frame(path, frame: pd.DataFrame) -> None:
+    import io
+
+    buffer = io.BytesIO()
+    frame.to_parquet(buffer, index=False)
+    atomic_write(path, buffer.getvalue())
+
+
+def flight_row(record: dict) -> dict:
+    """The ``flights.csv`` row of a flight record."""
+    row = {c: None for c in FLIGHT_COLUMNS}
+    row.update({k: record.get(k) for k in ("flight_id", "label", "group", "file", "status", "failed_engine",
+                                           "v_ef_mps", "t_pd_s", "t_pd_source", "d_max_corrected_m",
+                                           "peak_heading_predicted_deg")})
+    row["message"] = record.get("error")
+    if record.get("status") != "ok":
+        return row
+    red, pred = record["reduction"], record["predicted"]
+    row.update(v_ef_kt=_kt(record["v_ef_mps"]), d_max_m=red["d_max"], d_max_predicted_m=pred["d_max"],
+               d_max_difference_m=red["d_max"] - pred["d_max"], t_parallel_s=red["t_parallel"],
+               t_parallel_predicted_s=pred["t_parallel"], x_parallel_m=red["x_parallel"],
+               peak_heading_deg=math.degrees(red["peak_heading"]), parallel=red["parallel"], noise_m=red["noise"])
+    if red["t_parallel"] is not None and pred["t_parallel"] is not None:
+        row["t_parallel_difference_s"] = red["t_parallel"] - pred["t_parallel"]
+    return row
+
+
+def _group(campaign: Campaign, group: str, records: list[dict]) -> dict:
+    """The record of one group of cuts (its ok flights)."""
+    from ..conditions import GroundConditions
+    from ..flight.review import review_group
+
+    standard = GroundConditions(**records[0]["standard_conditions"])
+    result = review_group(campaign.aircraft, group, [r["v_ef_mps"] for r in records],
+                          [r["reduction"]["d_max"] for r in records], [r["d_max_corrected_m"] for r in records],
+                          standard)
+    return {"group": group, "flights": [r["flight_id"] for r in records], "measured": result.measured.record(),
+            "corrected": result.corrected.record(),
+            "predicted": {"status": result.predicted.status, "V_mcg": result.predicted.V_mcg},
+            "standard_conditions": dataclasses.asdict(standard), "curve": [list(p) for p in result.curve]}
+
+
+def group_row(record: dict) -> dict:
+    """The ``flight_vmcg.csv`` row of a group record."""
+    m, c, p, s = record["measured"], record["corrected"], record["predicted"], record["standard_conditions"]
+    flown = m["flown_range"] or (None, None)
+    return {"group": record["group"], "cuts": m["cuts"], "failed_engine": s["failed_engine"],
+            "v_ef_low_mps": flown[0], "v_ef_high_mps": flown[1], "status_measured": m["status"],
+            "vmcg_measured_mps": m["V_mcg"], "vmcg_measured_kt": _kt(m["V_mcg"]), "status_corrected": c["status"],
+            "vmcg_corrected_mps": c["V_mcg"], "vmcg_corrected_kt": _kt(c["V_mcg"]),
+            "vmcg_predicted_mps": p["V_mcg"], "vmcg_predicted_kt": _kt(p["V_mcg"]),
+            "vmcg_predicted_status": p["status"], "standard_t_pd_s": s["t_pd"], "weight_kg": s["mass"],
+            "deviation_limit_m": s["deviation_limit"]}
+
+
+def review_flights(campaign: Campaign, run: RunDirectory, *, resume: bool = False) -> tuple[list[dict], list[dict]]:
+    """Review every flight of ``campaign`` into ``run``; the flight records (campaign order) and the
+    group records. Writes nothing when the campaign has no flights."""
+    import json
+
+    import pandas as pd
+
+    if not campaign.flights:
+        return [], []
+    folder = run.path / "flights"
+    folder.mkdir(exist_ok=True)
+    records = []
+    for flight in campaign.flights:
+        path = folder / f"{flight.flight_id}.json"
+        stored = None
+        if resume and path.is_file() and (folder / f"{flight.flight_id}.predicted.parquet").is_file():
+            try:
+                stored = json.loads(path.read_text())
+            except (OSError, ValueError):
+                stored = None
+        if not (isinstance(stored, dict) and stored.get("input_hash") == flight.input_hash
+                and stored.get("status") == "ok"):
+            stored = _review(campaign, flight, run)
+            atomic_write(path, json.dumps(jsonable(stored), indent=1, allow_nan=False))
+        records.append(stored)
+    by_group: dict[str, list[dict]] = {}
+    for record in records:
+        if record["status"] == "ok":
+            by_group.setdefault(record["group"], []).append(record)
+    groups = [_group(campaign, name, members) for name, members in by_group.items()]
+    atomic_write(run.path / "flight_groups.json", json.dumps(jsonable(groups), indent=1, allow_nan=False))
+    atomic_write(run.path / "flights.csv",
+                 pd.DataFrame([flight_row(r) for r in records], columns=list(FLIGHT_COLUMNS)).to_csv(index=False))
+    atomic_write(run.path / "flight_vmcg.csv",
+                 pd.DataFrame([group_row(g) for g in groups], columns=list(GROUP_COLUMNS)).to_csv(index=False))
+    return records, groups
