@@ -5,7 +5,7 @@
     flights:
       - file: flights/cut-07.csv        # measured-run file, relative to the campaign file
         label: cut 7
-        group: build-up 1               # cuts interpolated together (default: the failed engine)
+        group: build-up 1               # cuts interpolated together (default: '<engine> engine cuts')
         weight: 54431 kg                # the as-flown conditions: any vmcg point key
         cg: 17.5 %
         failed_engine: left             # an engine name (not ``critical``: a flown cut cut one engine)
@@ -114,7 +114,7 @@ def make_flights(specs: list[FlightSpec], data: dict, root: yaml.Node | None, fi
         record = {**conditions_record("vmcg", conditions), "file_sha256": identity.file_sha256(path),
                   "t_cut_s": t_cut, "t_pd_given": t_pd_given, "standard_t_pd_s": standard_t_pd}
         flight_id = "flight-" + identity.digest(record)[:10]
-        flights.append(Flight(flight_id, row.label, spec.group or engine, spec.file, path, conditions, t_pd_given,
+        flights.append(Flight(flight_id, row.label, spec.group or f"{engine} engine cuts", spec.file, path, conditions, t_pd_given,
                               float(t_cut), standard_t_pd, identity.input_hash(flight_id, record, aircraft_digest),
                               ".".join(map(str, loc)), run))
     return flights, list(dict.fromkeys(problems))

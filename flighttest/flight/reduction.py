@@ -65,6 +65,12 @@ class Reduction:
     peak_heading: float  #: largest heading change toward the failed engine until parallel [rad]
     noise: float  #: standard deviation of the deviation about the pre-cut track [m] (0: not estimated)
     pre_cut_drift: float  #: slope of the fitted pre-cut track, right positive [m/s]
+    pre_cut_offset: float  #: the pre-cut track's deviation at the cut, right positive [m]
+
+    def track(self, t):
+        """The pre-cut track's deviation [m] at times ``t`` from the cut [s] (to draw a measured
+        deviation as the reduction reads it: ``deviation - track(t)``)."""
+        return self.pre_cut_offset + self.pre_cut_drift * t
 
     def record(self) -> dict:
         """Plain data (SI) for the stored flight record."""
@@ -167,7 +173,7 @@ def reduce_run(run: MeasuredRun, t_cut: float, side: float) -> Reduction:
         t_pd=_rudder_onset(run, g, side), d_max=max(d_max, 0.0), t_dmax=float(g.t[i_max]),
         parallel=parallel, t_parallel=float(g.t[i_par]) if parallel else None, x_parallel=x_par,
         d_max_record=float(max(smooth[i0:].max(), 0.0)), peak_heading=peak_heading, noise=noise,
-        pre_cut_drift=float(drift))
+        pre_cut_drift=float(drift), pre_cut_offset=float(track[i0] - drift * g.t[i0]))
 
 
 def _peak_value(t: np.ndarray, e: np.ndarray, smooth: np.ndarray, i: int, noise: float) -> float:

@@ -41,7 +41,7 @@ class FlightReview:
     t_pd_source: str  #: ``given`` (the campaign) or ``rudder onset`` (measured)
     reduction: Reduction
     v_ef: float  #: V_EF, CAS [m/s] (measured CAS, else from ground speed and wind)
-    predicted: EngineFailureRun  #: the model as flown, with its history
+    predicted: EngineFailureRun  #: the model as flown, with its history to V_R (``end="rotation"``)
     standard: EngineFailureRun  #: the model at standard conditions, same V_EF
     d_max_corrected: float  #: measured d_max corrected to standard conditions [m]
 
@@ -97,7 +97,8 @@ def review_flight(aircraft: Aircraft, run: MeasuredRun, conditions: GroundCondit
     if not t_pd_given and reduction.t_pd is not None:
         conditions, source = dataclasses.replace(conditions, t_pd=reduction.t_pd), "rudder onset"
     v_ef = measured_v_ef(reduction, conditions)
-    flown = simulate_engine_failure(aircraft, conditions, v_ef, failed_engine=engine)
+    # to V_R, to overlay the whole record; d_max and the parallel point are those up to completed recovery
+    flown = simulate_engine_failure(aircraft, conditions, v_ef, failed_engine=engine, end="rotation")
     standard = simulate_engine_failure(aircraft, standard_conditions(conditions, standard_t_pd), v_ef,
                                        failed_engine=engine, keep_history=False)
     corrected = corrected_d_max(reduction.d_max, flown.summary.d_max, standard.summary.d_max)

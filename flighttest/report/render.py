@@ -23,6 +23,7 @@ from markupsafe import Markup
 from ..errors import InputError
 from .context import build_context
 from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
+from .figures_flights import figure_buildup, figure_flight
 from .figures_vmca import figure_vmca
 
 __all__ = ["render_report", "render_html", "make_figures", "write_pdf", "template_loader", "shipped_templates",
@@ -118,7 +119,8 @@ def make_figures(context: dict) -> dict:
     Returns
     -------
     dict
-        ``details`` (point_id -> SVG), ``matrix`` (SVG or None) and ``vmca`` (one SVG per sweep).
+        ``details`` (point_id -> SVG), ``matrix`` (SVG or None), ``vmca`` (one SVG per sweep),
+        ``flights`` (flight_id -> SVG) and ``buildups`` (one SVG per group of flown cuts).
     """
     details = {}
     for d in context["details"]:
@@ -131,6 +133,9 @@ def make_figures(context: dict) -> dict:
         "details": details,
         "matrix": to_svg(figure_matrix(context["matrix"]), "matrix") if context["matrix"] else None,
         "vmca": [to_svg(figure_vmca(group), f"vmca-{i}") for i, group in enumerate(context["vmca"])],
+        "flights": {c["flight_id"]: to_svg(figure_flight(c), c["flight_id"])
+                    for c in (context["flights"] or {}).get("cuts", []) if c["status"] == "ok"},
+        "buildups": [to_svg(figure_buildup(g), f"buildup-{i}") for i, g in enumerate((context["flights"] or {}).get("groups", []))],
     }
 
 
@@ -151,6 +156,8 @@ def render_html(context: dict, figures: dict, templates: str | Path | None = Non
         "details": {k: Markup(v) for k, v in figures["details"].items()},
         "matrix": Markup(figures["matrix"]) if figures["matrix"] else None,
         "vmca": [Markup(v) for v in figures["vmca"]],
+        "flights": {k: Markup(v) for k, v in figures["flights"].items()},
+        "buildups": [Markup(v) for v in figures["buildups"]],
     }
     return _environment(_folder(templates)).get_template("report.html.j2").render(**context, figures=safe)
 
@@ -215,6 +222,8 @@ def render_report(out_dir: str | Path, pdf: bool = True, templates: str | Path |
     if figures["matrix"]:
         named["matrix"] = figures["matrix"]
     named.update({f"vmca-{i}": svg for i, svg in enumerate(figures["vmca"])})
+    named.update({k: svg for k, svg in figures["flights"].items()})
+    named.update({f"buildup-{i}": svg for i, svg in enumerate(figures["buildups"])})
     for name, svg in named.items():
         path = figure_dir / f"{name}.svg"
         path.write_text(svg, encoding="utf-8")

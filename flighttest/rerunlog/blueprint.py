@@ -16,6 +16,8 @@ from .signals import GREY, SHOWN_WIDTH, SIM_TIME, WEIGHT
 MAX_POINT_TABS = 24
 
 _POINT = re.compile(r"^/points/((?:[^/\\]|\\.)+)/")
+_FLIGHT = re.compile(r"^/flights/((?:[^/\\]|\\.)+)/")
+_GROUP = re.compile(r"^/flight_groups/((?:[^/\\]|\\.)+)/")
 
 
 def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
@@ -57,6 +59,33 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     return rrb.Horizontal(left, series, column_shares=[1, 1], name=name)
 
 
+def _flight_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+    """A flown cut: its summary beside deviation, heading, controls and thrust, measured over predicted."""
+    legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
+
+    def view(signal: str, title: str) -> rrb.TimeSeriesView:
+        return rrb.TimeSeriesView(name=title, plot_legend=legend,
+                                  contents=[f"+ {prefix}/{kind}/{signal}" for kind in ("predicted", "measured")
+                                            if f"{prefix}/{kind}/{signal}" in paths])
+
+    series = rrb.Vertical(view("deviation_m", "lateral deviation [m] (black: measured)"),
+                          view("heading_deg", "heading, track, path sideslip [deg]"),
+                          view("controls_deg", "rudder and aileron [deg]"), view("thrust_kN", "thrust [kN]"))
+    return rrb.Horizontal(rrb.TextDocumentView(name="summary", origin=f"{prefix}/summary"), series,
+                          column_shares=[1, 2], name=name)
+
+
+def _group_tab(prefix: str, name: str) -> rrb.Container:
+    """A build-up: d_max against V_EF (timeline v_ef_dkt), the cuts over the model's curve."""
+    everything = rrb.TimeAxis(view_range=rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(),
+                                                        end=rrb.TimeRangeBoundary.infinite()))
+    return rrb.Vertical(
+        rrb.TimeSeriesView(name="d_max [m] against V_EF [0.1 kt] (timeline v_ef_dkt)", axis_x=everything,
+                           contents=[f"+ {prefix}/model_m", f"+ {prefix}/cuts_m"]),
+        rrb.TextDocumentView(name="flight-test V_MCG", origin=f"{prefix}/summary"),
+        row_shares=[3, 1], name=name)
+
+
 def _natural_key(text: str) -> list:
     """Sort key that orders the numbers inside a text by value ("t_pd 2 s" before "t_pd 10 s")."""
     return [(0, float(part), "") if i % 2 else (1, 0.0, part) for i, part in enumerate(re.split(r"(\d+(?:\.\d+)?)", text))]
@@ -95,7 +124,11 @@ def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | N
             rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
             row_shares=[2, 2, 1], name="V_MCA",
         ))
-    timeline = SIM_TIME if prefixes else (WEIGHT if groups else SIM_TIME)
+    flights = sorted({f"/flights/{m.group(1)}" for p in paths if (m := _FLIGHT.match(p))})
+    tabs += [_flight_tab(prefix, labels.get(prefix) or prefix, paths) for prefix in flights[:MAX_POINT_TABS]]
+    builds = sorted({f"/flight_groups/{m.group(1)}" for p in paths if (m := _GROUP.match(p))})
+    tabs += [_group_tab(prefix, labels.get(prefix) or prefix) for prefix in builds]
+    timeline = SIM_TIME if prefixes or flights else (WEIGHT if groups else SIM_TIME)
     root = rrb.Tabs(*tabs) if tabs else rrb.TextDocumentView(name="empty run", origin="/summary")
     return rrb.Blueprint(root, rrb.TimePanel(timeline=timeline, state=rrb.PanelState.Collapsed),
                          rrb.BlueprintPanel(state=rrb.PanelState.Collapsed),

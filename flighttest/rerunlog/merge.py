@@ -14,6 +14,7 @@ from ..aircraft import load_aircraft
 from ..results import EngineFailureRun, RunSummary, TimeHistory, VmcaResult, VmcgResult
 from .blueprint import default_blueprint
 from .encoding import Batch, Sink
+from .flights import log_flights
 from .parts import read_part
 from .signals import point_path
 from .vmca import log_vmca, vmca_group
@@ -111,11 +112,13 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
                     _log_failed(sink, record)
         for group in sorted(groups):
             log_vmca(sink, groups[group], describe=len(groups) > 1)
+        manifest = json.loads((out_dir / "manifest.json").read_text()) if (out_dir / "manifest.json").is_file() else {}
+        flight_labels = log_flights(sink, out_dir, list(manifest.get("flight_hashes") or {}))
         if not sink.entities:
             empty = Batch()
             empty.text_document("/summary", "No point of this run was logged.", markdown=False)
             empty.send(sink)
-        labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records}
+        labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records} | flight_labels
         rec.send_blueprint(default_blueprint(sink.entities, labels), make_active=False, make_default=True)
     except BaseException:
         rec.disconnect()

@@ -74,6 +74,6 @@ def test_ground_speed_alone_gives_v_ef_through_the_wind():
     from flighttest.flight.review import measured_v_ef
     from flighttest.flight.reduction import Reduction
 
-    r = Reduction(0.0, None, 50.0, None, 0.0, 0.0, False, None, None, 0.0, 0.0, 0.0, 0.0)
+    r = Reduction(0.0, None, 50.0, None, 0.0, 0.0, False, None, None, 0.0, 0.0, 0.0, 0.0, 0.0)
     headwind = GroundConditions(mass=6e4, cg=0.25, wind_speed=5.0, wind_from=0.0)
     assert measured_v_ef(r, headwind) == pytest.approx(55.0, abs=1e-6)  # sea level ISA: CAS = TAS

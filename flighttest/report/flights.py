@@ -1,0 +1,103 @@
+"""The report's "flight test against prediction" chapter, as plain data: the flown cuts of a run
+directory beside the model, the build-ups' flight-test V_MCG, and the agreement in simulator
+qualification terms.
+
+Reads ``flights.csv``, ``flight_groups.json``, ``flights/<flight_id>.json`` and its parquet
+histories (``docs/flights.md``); the flights are the manifest's (``flight_hashes``), in campaign
+order. Nothing is recomputed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from ..units import FOOT, KNOT
+
+__all__ = ["flights", "agreement_band", "QUALIFICATION_SOURCE"]
+
+#: Where the acceptance band of a predicted lateral deviation comes from.
+QUALIFICATION_SOURCE = ("14 CFR Part 60, Appendix A (full flight simulator qualification), test "
+                        "\"minimum control speed, ground (V_MCG)\": lateral deviation within ±25 % of the "
+                        "maximum or ±5 ft (1.5 m)")
+
+
+def agreement_band(d_max_measured: float) -> float:
+    """Half-width of the acceptance band of a predicted d_max [m]: 25 % of the measured maximum
+    or 5 ft, whichever is wider (:data:`QUALIFICATION_SOURCE`)."""
+    return max(0.25 * abs(d_max_measured), 5.0 * FOOT)
+
+
+def _kt(v):
+    return None if v is None else v / KNOT
+
+
+def _read_json(path: Path):
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _cut(record: dict, folder: Path) -> dict:
+    """One row of the cuts table (and what its overlay figure needs)."""
+    row = {"flight_id": record.get("flight_id"), "label": record.get("label") or "", "file": record.get("file") or "",
+           "group": record.get("group") or "", "status": record.get("status", "error"), "error": record.get("error")}
+    if row["status"] != "ok":
+        return row
+    red, pred = record["reduction"], record["predicted"]
+    band = agreement_band(red["d_max"])
+    row.update(
+        v_ef_kt=_kt(record["v_ef_mps"]), t_pd_s=record["t_pd_s"], t_pd_source=record["t_pd_source"],
+        failed_engine=record["failed_engine"], side=record.get("side", 1.0),
+        d_max_m=red["d_max"], d_max_predicted_m=pred["d_max"], d_max_difference_m=pred["d_max"] - red["d_max"],
+        d_max_corrected_m=record["d_max_corrected_m"], band_m=band,
+        within_band=abs(pred["d_max"] - red["d_max"]) <= band,
+        t_parallel_s=red["t_parallel"], t_parallel_predicted_s=pred["t_parallel"],
+        peak_heading_deg=math.degrees(red["peak_heading"]),
+        peak_heading_predicted_deg=record.get("peak_heading_predicted_deg"),
+        parallel=red["parallel"], noise_m=red["noise"],
+        pre_cut_offset_m=red.get("pre_cut_offset", 0.0), pre_cut_drift_mps=red.get("pre_cut_drift", 0.0),
+        wind_kt=_kt(record["conditions"].get("wind_speed_mps")), wind_from_deg=record["conditions"].get("wind_from_deg"),
+        weight_kg=record["conditions"].get("weight_kg"), deviation_limit_m=record["conditions"].get("deviation_limit_m"),
+        measured_path=str(folder / f"{record['flight_id']}.measured.parquet"),
+        predicted_path=str(folder / f"{record['flight_id']}.predicted.parquet"),
+    )
+    return row
+
+
+def _speed(entry: dict) -> dict:
+    v = entry.get("V_mcg")
+    return {"status": entry.get("status"), "vmcg_mps": v, "vmcg_kt": _kt(v)}
+
+
+def _group(group: dict, cuts: list[dict]) -> dict:
+    s = group["standard_conditions"]
+    members = [c for c in cuts if c["flight_id"] in group["flights"] and c["status"] == "ok"]
+    return {"group": group["group"], "cuts": members, "curve": group.get("curve") or [],
+            "measured": _speed(group["measured"]), "corrected": _speed(group["corrected"]),
+            "predicted": _speed(group["predicted"]), "flown_range_kt": [_kt(v) for v in group["measured"]["flown_range"]]
+            if group["measured"].get("flown_range") else None,
+            "standard_t_pd_s": s["t_pd"], "weight_kg": s["mass"], "deviation_limit_m": s["deviation_limit"],
+            "failed_engine": s["failed_engine"]}
+
+
+def flights(out: Path, manifest: dict) -> dict | None:
+    """The chapter's data, or None when the run has no flights."""
+    ids = list(manifest.get("flight_hashes") or {})
+    if not ids:
+        return None
+    folder = out / "flights"
+    cuts = []
+    for flight_id in ids:
+        record = _read_json(folder / f"{flight_id}.json")
+        if not isinstance(record, dict):
+            cuts.append({"flight_id": flight_id, "label": flight_id, "file": "", "group": "", "status": "error",
+                         "error": f"the record {folder / (flight_id + '.json')} is missing or damaged"})
+            continue
+        cuts.append(_cut(record, folder))
+    groups = _read_json(out / "flight_groups.json")
+    ok = [c for c in cuts if c["status"] == "ok"]
+    return {"cuts": cuts, "groups": [_group(g, cuts) for g in groups] if isinstance(groups, list) else [],
+            "within_band": sum(c["within_band"] for c in ok), "n_ok": len(ok), "source": QUALIFICATION_SOURCE}
