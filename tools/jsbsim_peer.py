@@ -54,6 +54,7 @@ LBF = 4.4482216152605  #: N per lbf (exact)
 MODELS = {
     "A320": {"flap_cmd": 0.25, "failed_engine": 1},  # 10 deg: CONF 1+F of the <traverse> detents
     "787-8": {"flap_cmd": 0.1667, "failed_engine": 1},  # 5 deg of its 0-30 deg detents
+    "737": {"flap_cmd": 0.375, "failed_engine": 1},  # flaps 5: the fourth of its eight detents
 }
 
 _ROOTS: dict[str, Path] = {}
@@ -337,7 +338,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 #: V_R [m/s CAS] of each comparison (the JSBSim models have none; the same in the aircraft files)
-DEFAULT_ROTATION_SPEED = {"A320": 72.0, "787-8": 80.0}
+DEFAULT_ROTATION_SPEED = {"A320": 72.0, "787-8": 80.0, "737": 75.0}
 
 if __name__ == "__main__":
     sys.exit(main())
