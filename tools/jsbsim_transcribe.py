@@ -130,7 +130,7 @@ def transcribe(model: str) -> str:
     izz = fdm["inertia/izz-slugs_ft2"] * SLUG_FT2
     cg_x, cg_z = fdm["inertia/cg-x-in"], fdm["inertia/cg-z-in"]
     h_cg = fdm["position/h-agl-ft"] * peer.FT
-    alpha, flap = fdm["aero/alpha-deg"], fdm["fcs/flap-pos-deg"]
+    alpha, flap = fdm["aero/alpha-deg"], setup.model_settings()["flap_cmd"]
     nose = peer.nose_load_fraction(fdm, model)
     limits = {}
     for name, cmd, pos in (("rudder", "fcs/rudder-cmd-norm", "fcs/rudder-pos-rad"),
@@ -163,7 +163,7 @@ def transcribe(model: str) -> str:
     engines = [e for e in root.find("propulsion").findall("engine")]
     xml = f"aircraft/{model}/{model}.xml"
     run = f"JSBSim 1.3.3 {model}, stabilised roll (tools/jsbsim_peer.py new_fdm)"
-    src = f"tools/jsbsim_transcribe.py at {REFERENCE_SPEED:g} m/s CAS, alpha {alpha:.2f} deg, flaps {flap:.2f} deg, h {h_cg:.2f} m"
+    src = f"tools/jsbsim_transcribe.py at {REFERENCE_SPEED:g} m/s CAS, alpha {alpha:.2f} deg, fcs/flap-cmd-norm {flap:g}, h {h_cg:.2f} m"
     cg_mac = 0.25 + (cg_x - x_ref) / (c * 12.0)
     lines = [
         f"# JSBSim's {model} (PyPI jsbsim 1.3.3, {xml}) transcribed for flighttest by",

@@ -1,7 +1,7 @@
 # JSBSim's 737 (PyPI jsbsim 1.3.3, aircraft/737/737.xml) transcribed for flighttest by
 # tools/jsbsim_transcribe.py: do not edit by hand, run the tool again. Each value cites its
 # JSBSim element; [run] values are read from JSBSim in the peer's stabilised takeoff roll,
-# [aero] values are JSBSim's aero functions evaluated by tools/jsbsim_transcribe.py at 60 m/s CAS, alpha 0.00 deg, flaps 0.00 deg, h 1.16 m
+# [aero] values are JSBSim's aero functions evaluated by tools/jsbsim_transcribe.py at 60 m/s CAS, alpha 0.00 deg, fcs/flap-cmd-norm 0.375, h 1.16 m
 # (docs/validation.md). Datum: JSBSim's structural frame (x aft, inches), stations in m.
 format: flighttest-aircraft/1
 name: JSBSim 737 (transcribed)
