@@ -29,8 +29,9 @@ V_R in 2 m/s steps, bisect the lower edge to 0.1 m/s).
 
 Usage::
 
-    python tools/jsbsim_peer.py --aircraft A320 --t-pd 1 --rotation-speed 72 --flaps 10 \
-        --sweep 40 50 60
+    python tools/jsbsim_peer.py --aircraft A320 --t-pd 0.5 1 --rotation-speed 72 --sweep 40 50 60
+
+(takeoff flaps per model in ``MODELS``; V_R per model in ``DEFAULT_ROTATION_SPEED``)
 """
 
 from __future__ import annotations
@@ -38,7 +39,6 @@ from __future__ import annotations
 import argparse
 import math
 import re
-import shutil
 import sys
 import tempfile
 from dataclasses import dataclass, field
