@@ -1,0 +1,116 @@
+"""Flown cuts end to end: the example campaign through ``flighttest run`` (flights.csv,
+flight_vmcg.csv, the Rerun log, the report chapter), resume, and bad measured files."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from rerun.chunk import RrdReader
+
+from flighttest.cli import main
+from flighttest.runner.flights import FLIGHT_COLUMNS, GROUP_COLUMNS
+from flighttest.units import KNOT
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = ROOT / "campaigns" / "flight-review-example.yaml"
+
+
+@pytest.fixture(scope="module")
+def example_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("flights") / "run"
+    assert main(["run", str(EXAMPLE), "-o", str(out), "--jobs", "1"]) == 0
+    return out
+
+
+def test_the_run_writes_one_row_per_cut_and_one_per_buildup(example_run):
+    flights = pd.read_csv(example_run / "flights.csv")
+    assert tuple(flights.columns) == FLIGHT_COLUMNS
+    assert list(flights["label"]) == [f"cut {i}" for i in range(1, 7)]  # campaign order
+    assert (flights["status"] == "ok").all() and (flights["t_pd_source"] == "rudder onset").all()
+    # the cuts were flown from 116 kt down to 98 kt CAS; CAS measured to 0.3 kt
+    assert flights["v_ef_kt"].to_numpy() == pytest.approx([116, 112, 108, 105, 102, 98], abs=0.3)
+    assert (flights["d_max_difference_m"] == flights["d_max_m"] - flights["d_max_predicted_m"]).all()
+    groups = pd.read_csv(example_run / "flight_vmcg.csv")
+    assert tuple(groups.columns) == GROUP_COLUMNS and len(groups) == 1
+    g = groups.iloc[0]
+    assert g["cuts"] == 6 and g["status_measured"] == "ok" and g["status_corrected"] == "ok"
+    # between the cuts at 105 and 108 kt, whose measured d_max straddle 9 m
+    assert 105.0 < g["vmcg_measured_kt"] < 108.5
+    assert g["vmcg_measured_mps"] == pytest.approx(g["vmcg_measured_kt"] * KNOT)
+    # the crosswind from the failed engine's side raised d_max: corrected to calm air, V_MCG is lower
+    assert g["vmcg_corrected_kt"] < g["vmcg_measured_kt"]
+    results = pd.read_csv(example_run / "results.csv")  # the prediction point of the same campaign
+    assert g["vmcg_predicted_mps"] == pytest.approx(results["vmcg_mps"].iloc[0], abs=1e-9)
+
+
+def test_the_recording_holds_each_cut_over_its_prediction(example_run):
+    entities = {c.entity_path for c in RrdReader(example_run / "timehistories.rrd").store().stream().to_chunks()}
+    ids = json.loads((example_run / "manifest.json").read_text())["flight_hashes"]
+    assert len(ids) == 6
+    for flight_id in ids:
+        for kind in ("measured", "predicted"):
+            assert f"/flights/{flight_id}/{kind}/deviation_m" in entities
+    assert any(e.startswith("/flight_groups/") and e.endswith("/cuts_m") for e in entities)
+
+
+def test_the_report_has_the_flight_test_chapter(example_run):
+    html = (example_run / "report.html").read_text()
+    assert "Flight test against prediction" in html and "14 CFR Part 60" in html
+    assert html.count('class="point"') >= 7  # a build-up and six cuts (and the prediction's detail)
+    assert (example_run / "figures" / "buildup-0.svg").is_file()
+
+
+def test_resume_reuses_the_flights_and_a_removed_flight_leaves_the_report(example_run, tmp_path):
+    out = tmp_path / "run"
+    shutil.copytree(example_run, out)
+    before = {p.name: p.stat().st_mtime_ns for p in (out / "flights").glob("*.json")}
+    text = EXAMPLE.read_text().replace("aircraft: aircraft/", f"aircraft: {ROOT}/campaigns/aircraft/")
+    text = text.replace("file: flights/", f"file: {ROOT}/campaigns/flights/")
+    kept = "\n".join(line for line in text.splitlines() if "cut-06" not in line)
+    (tmp_path / "flight-review-example.yaml").write_text(kept)
+    assert main(["run", str(tmp_path / "flight-review-example.yaml"), "-o", str(out), "--resume"]) == 0
+    after = {p.name: p.stat().st_mtime_ns for p in (out / "flights").glob("*.json")}
+    assert all(after[name] == before[name] for name in after), "records reused, not rewritten"
+    flights = pd.read_csv(out / "flights.csv")
+    assert list(flights["label"]) == [f"cut {i}" for i in range(1, 6)]
+    assert "cut 6" not in (out / "report.html").read_text()
+
+
+def _campaign(tmp_path, cut_text: str, flight: str = "") -> Path:
+    (tmp_path / "cut.csv").write_text(cut_text)
+    path = tmp_path / "c.yaml"
+    path.write_text(f"""format: flighttest-campaign/1
+title: bad cut
+aircraft: {ROOT}/campaigns/aircraft/twinjet.yaml
+defaults: {{weight: 60 t}}
+flights:
+  - {{file: cut.csv, failed_engine: right{flight}}}
+""")
+    return path
+
+
+GOOD_HEADER = "time [s],lateral_deviation [m],cas [kt],heading [deg],engine_cut\n"
+ROWS = "".join(f"{t / 10:.1f},0,{100 + t / 10:.1f},0,{int(t >= 20)}\n" for t in range(60))
+
+
+@pytest.mark.parametrize("cut_text, flight, where, words", [
+    ("time [s],lateral_deviation [m],heading [deg]\n0,0,0\n1,0,0\n", "", "cut.csv:1",
+     "missing required column(s) cas or ground_speed; found: time [s], lateral_deviation [m], heading [deg]"),
+    ("time [s],lateral_deviation [kg],cas [kt],heading [deg]\n0,0,100,0\n1,0,100,0\n", "", "cut.csv:1",
+     "lateral_deviation [kg]"),
+    (GOOD_HEADER + ROWS.replace("2.5,0,", "2.5,x,", 1), "", "cut.csv:27", "expected a number, found 'x'"),
+    (GOOD_HEADER.replace(",engine_cut", "") + "".join(r.rsplit(",", 1)[0] + "\n" for r in ROWS.splitlines()),
+     ", t_pd: 1 s", "c.yaml:6", "give engine_cut_time"),
+    (GOOD_HEADER + ROWS, ", t_pd: 1 s, engine_cut_time: 99 s", "c.yaml:6", "outside the record"),
+    (GOOD_HEADER + ROWS, "", "c.yaml:6", "give t_pd: the file has no rudder column"),
+])
+def test_a_bad_cut_exits_2_naming_file_line_and_column(tmp_path, capsys, cut_text, flight, where, words):
+    path = _campaign(tmp_path, cut_text, flight)
+    assert main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert where in err and words in err, err
+    assert "Traceback" not in err
