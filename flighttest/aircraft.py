@@ -24,17 +24,20 @@ Sign conventions (written once, used everywhere)
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
 
+from .aircraft_tables import FlatRating, RotationSchedule, ThrustTable
+from .configurations import Configuration, Name, build_configurations
 from .quantities import quantity
 from .yamlfile import load_yaml, validate
 
 __all__ = [
     "Aircraft",
     "AirAerodynamics",
+    "Configuration",
     "Controls",
     "Engine",
     "GroundRunAerodynamics",
@@ -144,13 +147,16 @@ class Gear(_Model):
 class Propulsion(_Model):
     """Engine data common to all engines.
 
-    Available thrust of one engine (maximum takeoff):
-    T(V, sigma) = static_thrust * sigma**density_exponent * (1 + speed_lapse*V + speed_lapse_2*V^2),
-    V true airspeed [m/s], sigma = rho/rho_0. A failed engine decays to -windmill drag with the
-    first-order lag of HUANG 2011 eq. 25.
+    Available thrust of one engine (maximum takeoff), V true airspeed [m/s], one of three laws
+    (:mod:`flighttest.thrust`, ``docs/thrust.md``): the polynomial
+    T = static_thrust * sigma**density_exponent * (1 + speed_lapse*V + speed_lapse_2*V^2),
+    sigma = rho/rho_0 (default); with ``flat_rating`` sigma**n becomes delta * f (pressure ratio,
+    flat-rating factor); or ``thrust_table`` (Mach x pressure altitude x OAT) instead.
+    A failed engine decays to -windmill drag with the first-order lag of HUANG 2011 eq. 25.
     """
 
-    static_thrust: Force  #: sea-level static thrust of one engine [N]
+    #: sea-level static thrust of one engine [N] (at or below the flat-rating OAT with ``flat_rating``)
+    static_thrust: Force | None = None
     speed_lapse: PerSpeed = 0.0  #: linear thrust lapse with airspeed [s/m]
     speed_lapse_2: PerSpeedSquared = 0.0  #: quadratic thrust lapse with airspeed [s^2/m^2]
     density_exponent: Annotated[float, Field(ge=0, le=2)] = 1.0  #: thrust ~ sigma**n [-]
@@ -161,11 +167,29 @@ class Propulsion(_Model):
     windmill_drag_coefficient: Annotated[float, Field(ge=0)] | None = None
     #: engine inlet diameter d_i [m]; C_D,eng = 0.1934 d_i^2 / S (Torenbeek G-8, VMCAv1 line 40)
     inlet_diameter: PositiveLength | None = None
+    # -- thrust laws (flighttest.thrust; docs/thrust.md) --
+    #: thrust per engine against Mach x pressure altitude x OAT, instead of static_thrust and the lapses
+    thrust_table: ThrustTable | None = None
+    #: flat rating of the polynomial law: flat-rating OAT against pressure altitude, lapse above it
+    flat_rating: FlatRating | None = None
 
     @model_validator(mode="after")
     def _one_drag(self):
         if (self.windmill_drag_coefficient is None) == (self.inlet_diameter is None):
             raise ValueError("give exactly one of windmill_drag_coefficient and inlet_diameter")
+        return self
+
+    @model_validator(mode="after")
+    def _one_thrust_law(self):
+        given = self.model_fields_set
+        if self.thrust_table is not None:
+            clash = sorted(given & {"static_thrust", "speed_lapse", "speed_lapse_2", "density_exponent", "flat_rating"})
+            if clash:
+                raise ValueError(f"thrust_table replaces {', '.join(clash)}: give the table or the polynomial law")
+        elif self.static_thrust is None:
+            raise ValueError("give static_thrust (polynomial law) or thrust_table")
+        if self.flat_rating is not None and "density_exponent" in given:
+            raise ValueError("flat_rating scales thrust with the pressure ratio: density_exponent does not apply")
         return self
 
     def windmill_coefficient(self, wing_area: float) -> float:
@@ -274,10 +298,19 @@ class Controls(_Model):
 class Takeoff(_Model):
     """Takeoff-run settings."""
 
-    rotation_speed: Speed  #: V_R, calibrated airspeed [m/s]; a run ends (liftoff) there
+    #: V_R, calibrated airspeed [m/s]; a run ends (liftoff) there. A speed, or a schedule against
+    #: weight (optionally x pressure altitude), :class:`~flighttest.aircraft_tables.RotationSchedule`
+    rotation_speed: Speed | RotationSchedule
     #: light nose-wheel load the pilot holds with the elevator (HUANG 2011 eq. 23), as a fraction
     #: of the load on the wheels [-]
     nose_wheel_load: Fraction = 0.03
+
+    def rotation_speed_at(self, mass: float, altitude: float) -> float:
+        """V_R, CAS [m/s] at ``mass`` [kg] and pressure altitude ``altitude`` [m]; an
+        :class:`~flighttest.interpolation.OutsideTableError` outside a schedule."""
+        if isinstance(self.rotation_speed, RotationSchedule):
+            return self.rotation_speed.at(mass, altitude)
+        return self.rotation_speed
 
 
 class Aircraft(_Model):
@@ -294,6 +327,35 @@ class Aircraft(_Model):
     aerodynamics: Aerodynamics
     controls: Controls
     takeoff: Takeoff | None = None
+    # -- takeoff configurations (25.149(e): V_MCG in each); docs/configurations.md --
+    #: the name of the base file's own data as a configuration (a point without ``configuration``)
+    base_configuration: Name = "base"
+    #: further takeoff configurations: name -> overrides of aerodynamics, takeoff, propulsion
+    configurations: dict[Name, Configuration] = {}
+    _configured: dict = PrivateAttr(default_factory=dict)
+
+    @model_validator(mode="wrap")
+    @classmethod
+    def _configure(cls, data: Any, handler):
+        """Validate every configuration as a whole aircraft (errors at ``configurations.<name>...``)."""
+        aircraft = handler(data)
+        if isinstance(data, dict) and aircraft.configurations:
+            aircraft._configured.update(build_configurations(aircraft, data, handler))
+        return aircraft
+
+    @property
+    def configuration_names(self) -> tuple[str, ...]:
+        """The names of the takeoff configurations, the base first."""
+        return (self.base_configuration, *self.configurations)
+
+    def configured(self, name: str | None) -> "Aircraft":
+        """The aircraft in configuration ``name`` (None or the base's name: this aircraft); a
+        ``ValueError`` listing the names for a name the file does not define."""
+        if name is None or name == self.base_configuration:
+            return self
+        if name not in self._configured:
+            raise ValueError(f"unknown configuration {name!r}; expected one of {', '.join(self.configuration_names)}")
+        return self._configured[name]
 
     @model_validator(mode="after")
     def _check(self):

@@ -49,6 +49,9 @@ class Column:
     of_conditions: Callable[[Any], Any] | None = None
     #: for a result: how it is read from a point record (``docs/contracts.md``)
     of_record: Callable[[dict], Any] | None = None
+    #: a condition left out of the record, and so of the point id, where it is None (a key added
+    #: after ids were published: old campaigns keep their ids)
+    omitted_when_none: bool = False
 
     @property
     def is_condition(self) -> bool:
@@ -120,6 +123,8 @@ COLUMNS: tuple[Column, ...] = (
            of_conditions=lambda c: float(isa(c.altitude, c.delta_isa).temperature)),
     Column("failed_engine_requested", "Failed engine", "", "", 0, "text", kinds=_BOTH,
            of_conditions=lambda c: c.failed_engine),
+    Column("configuration", "Configuration", "", "", 0, "text", kinds=_BOTH, of_conditions=lambda c: c.configuration,
+           omitted_when_none=True),
     Column("t_pd_s", "t_pd", "s", "s", 2, kinds=("vmcg",), of_conditions=lambda c: c.t_pd),
     Column("wind_speed_mps", "Wind", "m/s", "kt", 1, to_display=_scale(KNOT), kinds=("vmcg",),
            of_conditions=lambda c: c.wind_speed),
@@ -185,7 +190,8 @@ def column(name: str) -> Column | None:
 
 def conditions_record(kind: Kind, conditions: Any) -> dict[str, Any]:
     """The conditions of a point of ``kind`` as a flat dict keyed by column name (stored units)."""
-    return {c.name: c.of_conditions(conditions) for c in CONDITIONS if kind in c.kinds}
+    record = {c.name: c.of_conditions(conditions) for c in CONDITIONS if kind in c.kinds}
+    return {k: v for k, v in record.items() if not (v is None and _BY_NAME[k].omitted_when_none)}
 
 
 def result_row(record: dict) -> dict[str, Any]:

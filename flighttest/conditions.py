@@ -48,6 +48,8 @@ class GroundConditions:
     deviation_at: Literal["cg", "main_gear"] = "cg"
     #: time step of the fixed-step integration of every engine-failure run of the point [s]
     integration_step: float = INTEGRATION_STEP
+    #: takeoff configuration (:meth:`flighttest.aircraft.Aircraft.configured`); None: the base file's
+    configuration: str | None = None
 
     @property
     def crosswind(self) -> float:
@@ -69,3 +71,5 @@ class AirConditions:
     #: asymmetric thrust [N]: None takes the available thrust of the engine mirroring the failed
     #: one, from the aircraft's propulsion data at this altitude and speed
     thrust: float | None = None
+    #: takeoff configuration (:meth:`flighttest.aircraft.Aircraft.configured`); None: the base file's
+    configuration: str | None = None

@@ -128,13 +128,17 @@ def solve_weights(aircraft: Aircraft, masses, conditions: AirConditions) -> Solu
         return np.where(use_ail, b, np.where(ok, a, np.nan))
 
     branch = np.where(use_ail, AILERON_LIMITED, np.where(rv, RUDDER_LIMITED, ""))
+    V = pick(rud.V, ail.V)
+    fastest = float(np.max(V[ok], initial=0.0))
+    if fastest > bal.thrust_max_speed:  # no extrapolation of a thrust table: an error naming the speed
+        bal.thrust.check_speed(fastest, "V_MCA")
     # stall speed from C_L_max, true airspeed: V_S = sqrt(2 W / (rho S C_L_max)) (VMCAv1.m line 80)
     V_stall = np.sqrt(2.0 * W / (bal.rho * bal.S * bal.C_L_max))
     return Solution(
         W=W,
         ok=ok,
         branch=branch,
-        V=pick(rud.V, ail.V),
+        V=V,
         T=pick(rud.T, ail.T),
         beta=pick(rud.beta, ail.beta),
         delta_r=pick(rud.delta_r, ail.delta_r),

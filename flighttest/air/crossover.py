@@ -36,7 +36,8 @@ def crossover_mass(aircraft: Aircraft, conditions: AirConditions) -> float | Non
     -------
     float or None
         The crossover mass [kg]; ``None`` when the branches do not meet at a positive weight and
-        a real speed (for example with zero bank, where V_MCA does not depend on weight).
+        a real speed (for example with zero bank, where V_MCA does not depend on weight), or
+        beyond the speeds of the aircraft's thrust table.
     """
     bal = balance_terms(aircraft, conditions)
     Yb, Yda, Ydr = bal.Y
@@ -61,8 +62,8 @@ def crossover_mass(aircraft: Aircraft, conditions: AirConditions) -> float | Non
             return speed_of(Tu / bal.thrust(V))
 
     V, converged = iterate_speed(step, 1, bal.speed_dependent)
-    if not (converged[0] and np.isfinite(V[0])):
-        return None
+    if not (converged[0] and np.isfinite(V[0])) or V[0] > bal.thrust_max_speed:
+        return None  # no crossover, or none within the thrust table
     dr, beta = surfaces(V)
     # Cavanaugh 2004, eq. 1: 2 W sin(phi) / (rho S) u = -(C_Y_beta beta + C_Y_da da + C_Y_dr dr)
     side = -(Yb * beta + Yda * da + Ydr * dr)

@@ -49,8 +49,8 @@ import numpy as np
 
 from ..atmosphere import Atmosphere, isa
 from ..conditions import AirConditions
-from ..constants import RHO0_ISA
 from ..critical_engine import engine_for_single_case
+from ..thrust import point_thrust
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -86,10 +86,14 @@ class Balance:
     aileron_limit: float  #: magnitude [rad]
     rudder_limit: Callable  #: magnitude [rad] against dynamic pressure [Pa]
     thrust: Callable  #: asymmetric thrust [N] against true airspeed [m/s]
+    thrust_max_speed: float  #: highest true airspeed [m/s] the thrust data cover (inf: no limit)
     speed_dependent: bool  #: thrust or rudder limit change with speed (iterate)
 
 
 def balance_terms(aircraft: Aircraft, conditions: AirConditions) -> Balance:
+    """The weight-independent terms of eqs 1-3 at ``conditions``, for its configuration's aircraft;
+    the available thrust from :func:`flighttest.thrust.point_thrust`."""
+    aircraft = aircraft.configured(conditions.configuration)
     missing = aircraft.missing_for("vmca")
     if missing:
         raise ValueError(f"aircraft {aircraft.name!r} lacks {', '.join(missing)} for V_MCA")
@@ -108,17 +112,17 @@ def balance_terms(aircraft: Aircraft, conditions: AirConditions) -> Balance:
     air = aircraft.aerodynamics.air
     prop = aircraft.propulsion
     atm = isa(conditions.altitude, conditions.delta_isa)
-    sigma = atm.density / RHO0_ISA
     S = aircraft.geometry.wing_area
     controls = aircraft.controls
     if conditions.thrust is None:
-        def thrust(V):
-            return prop.available_thrust(V, sigma)
-        thrust_varies = prop.speed_lapse != 0.0 or prop.speed_lapse_2 != 0.0
+        thrust = point_thrust(prop, atm, conditions.altitude)
+        thrust_varies = thrust.law == "table" or thrust.speed_lapse != 0.0 or thrust.speed_lapse_2 != 0.0
+        thrust_max_speed = thrust.max_speed
     else:
         def thrust(V):
             return np.full_like(V, conditions.thrust, dtype=float)
         thrust_varies = False
+        thrust_max_speed = np.inf
     return Balance(
         failed_engine=aircraft.engines[index].name,
         rho=atm.density,
@@ -136,6 +140,7 @@ def balance_terms(aircraft: Aircraft, conditions: AirConditions) -> Balance:
         aileron_limit=controls.aileron_limit,
         rudder_limit=controls.rudder_limit_at,
         thrust=thrust,
+        thrust_max_speed=thrust_max_speed,
         speed_dependent=thrust_varies or controls.rudder_schedule is not None,
     )
 

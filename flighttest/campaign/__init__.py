@@ -27,13 +27,16 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
 ``altitude``        pressure altitude ("0 ft"); default 0
 ``temperature``     outside air temperature ("15 degC"), or ``delta_isa`` ("10 delta_degC")
 ``failed_engine``   an engine name of the aircraft file, or ``critical`` (default)
+``configuration``   a takeoff configuration of the aircraft file (its ``configurations``, or
+                    its ``base_configuration``, the default); column ``configuration``
 ``t_pd``            pilot recognition and reaction delay ("1.5 s"); default 1.5 s   [vmcg]
 ``wind_speed``      wind speed ("5 kt"); default 0                                   [vmcg]
 ``wind_from``       direction the wind blows from, from the runway heading, right
                     positive ("90 deg": from the right); default 0 (headwind)         [vmcg]
 ``rolling_friction``  rolling friction coefficient (0.02); default: the aircraft's    [vmcg]
 ``nose_wheel``      ``fixed`` or ``castoring``; default: the aircraft's               [vmcg]
-``rotation_speed``  V_R, CAS ("120 kt"); default: the aircraft's                      [vmcg]
+``rotation_speed``  V_R, CAS ("120 kt"); default: the aircraft's (from its schedule at  [vmcg]
+                    the point's weight and pressure altitude when it gives one)
 ``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
 ``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
 ``integration_step``  time step of the engine-failure runs, 1 ms to 0.05 s; default  [vmcg]

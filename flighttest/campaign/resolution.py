@@ -4,7 +4,11 @@ conditions the physics receives (:class:`~flighttest.conditions.GroundConditions
 
 A point's own value wins over the default; a default applies only to the kinds of point that use
 its key; a point's own ``temperature`` or ``delta_isa`` replaces both defaults. What neither gives
-comes from the aircraft file (CG, rolling friction, nose wheel, V_R) or the defaults below.
+comes from the aircraft file (CG, rolling friction, nose wheel, V_R, from its schedule at the
+point's weight and pressure altitude) or the defaults below. A point's ``configuration`` selects
+the aircraft's takeoff configuration first (every aircraft default then comes from it); a point the
+aircraft's tables do not cover (thrust table, flat rating, V_R schedule) is a problem here, before
+anything runs.
 """
 
 from __future__ import annotations
@@ -16,6 +20,8 @@ from ..atmosphere import isa
 from ..conditions import INTEGRATION_STEP, AirConditions, GroundConditions
 from ..constants import DEVIATION_LIMIT
 from ..errors import Problem
+from ..interpolation import OutsideTableError
+from ..thrust import ground_run_thrust, point_thrust
 from ..yamlfile import line_of
 from .schema import CONDITION_KINDS
 
@@ -60,6 +66,14 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
         origin = where.get(key, loc) if key else loc
         problems.append(Problem(file, line_of(root, origin) or point_line, ".".join(map(str, origin)), message))
 
+    configuration = values.get("configuration")
+    if configuration is not None and configuration not in aircraft.configuration_names:
+        problem("configuration", f"expected a configuration of the aircraft ({', '.join(aircraft.configuration_names)}), "
+                                 f"found {configuration!r}")
+        return None, problems
+    if aircraft.configurations:  # the column names the configuration of every point of such an aircraft
+        configuration = configuration or aircraft.base_configuration
+    aircraft = aircraft.configured(configuration)
     missing = aircraft.missing_for(kind)
     if missing:
         problem(None, f"{kind} points need aircraft data the aircraft file lacks: {', '.join(missing)}")
@@ -82,7 +96,21 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
             return None, problems
     else:
         delta_isa = values.get("delta_isa", 0.0)
-    common = dict(mass=values["weight"], altitude=altitude, delta_isa=delta_isa, failed_engine=engine)
+    common = dict(mass=values["weight"], altitude=altitude, delta_isa=delta_isa, failed_engine=engine,
+                  configuration=configuration)
+    atm = isa(altitude, delta_isa)
+    try:  # the aircraft's tables cover the point (no extrapolation), or the point is an input error
+        if kind == "vmca":
+            if values.get("thrust") is None:
+                point_thrust(aircraft.propulsion, atm, altitude)
+        else:
+            rotation_speed = values.get("rotation_speed")
+            if rotation_speed is None:
+                rotation_speed = aircraft.takeoff.rotation_speed_at(values["weight"], altitude)
+            ground_run_thrust(aircraft.propulsion, atm, altitude, rotation_speed, values.get("wind_speed", 0.0))
+    except OutsideTableError as exc:
+        problem(None, f"the aircraft's data do not cover this point: {exc}")
+        return None, problems
     if kind == "vmca":
         return AirConditions(bank=values.get("bank", DEFAULT_BANK), thrust=values.get("thrust"), **common), []
     return GroundConditions(
@@ -92,7 +120,7 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
         wind_from=values.get("wind_from", 0.0),
         rolling_friction=values.get("rolling_friction", aircraft.gear.rolling_friction),
         nose_wheel=values.get("nose_wheel", aircraft.gear.nose_wheel),
-        rotation_speed=values.get("rotation_speed", aircraft.takeoff.rotation_speed),
+        rotation_speed=rotation_speed,
         deviation_limit=values.get("deviation_limit", DEVIATION_LIMIT),
         deviation_at=values.get("deviation_at", "cg"),
         integration_step=values.get("integration_step", INTEGRATION_STEP),

@@ -66,13 +66,15 @@ CONDITION_SPECS: dict[str, Any] = {
                          expected="a bank angle toward the live engine from 0 deg to 30 deg such as '5 deg'"),
     "thrust": QuantitySpec("force", gt=0.0, expected="a positive asymmetric thrust such as '200 kN'"),
     "failed_engine": Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")],
+    "configuration": Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")],  # a takeoff configuration of the aircraft
     "nose_wheel": _choice("fixed", "castoring"),
     "deviation_at": _choice("cg", "main_gear"),
 }
 
 #: Which point kinds use which condition key.
 CONDITION_KINDS: dict[str, frozenset[str]] = {
-    **{k: frozenset({"vmcg", "vmca"}) for k in ("weight", "altitude", "temperature", "delta_isa", "failed_engine")},
+    **{k: frozenset({"vmcg", "vmca"}) for k in ("weight", "altitude", "temperature", "delta_isa", "failed_engine",
+                                               "configuration")},
     **{k: frozenset({"vmcg"}) for k in ("cg", "t_pd", "wind_speed", "wind_from", "rolling_friction",
                                          "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at",
                                          "integration_step")},

@@ -74,7 +74,8 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
                                   tables, on_wheels, thrust)
 
     if method == "aero_thrust":
-        L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)[1]
+        L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height,
+                           tables.thrust_table, thrust)[1]
         beta, delta_a = _solve_beta_aileron(params, delta_r, L_T, qSb)
         return side * loads(beta, delta_a, 0.0, False).N, beta, delta_r
     if method != "with_tires":

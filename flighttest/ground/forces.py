@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 from numba import njit
 
-__all__ = ["airflow", "aerodynamics", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
+__all__ = ["airflow", "aerodynamics", "table_value", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
            "Loads", "forces_and_moments"]
 
 
@@ -62,16 +62,34 @@ def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
 
 
 @njit(cache=True, inline="always")
-def engine_thrust(i, t, V_a, q, params):
+def table_value(x, table):
+    """Linear interpolation at ``x`` in ``table`` = n ascending abscissae, then the n values; the end
+    values beyond them (callers make sure they are not needed there,
+    :func:`flighttest.thrust.ground_run_thrust`)."""
+    n = table.shape[0] // 2
+    if x >= table[n - 1]:
+        return table[2 * n - 1]
+    if x <= table[0]:
+        return table[n]
+    j = 0
+    while table[j + 1] <= x:
+        j += 1
+    return table[n + j] + (x - table[j]) / (table[j + 1] - table[j]) * (table[n + j + 1] - table[n + j])
+
+
+@njit(cache=True, inline="always")
+def engine_thrust(i, t, V_a, q, params, thrust_table):
     """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
 
     ``V_a`` airspeed [m/s], ``q`` dynamic pressure [Pa]. Available thrust
-    T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2), not below zero. The failed engine follows the
+    T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2), not below zero, or interpolated in the point's table
+    ``thrust_table`` (speeds [m/s], then thrusts [N]) when it is not empty (:mod:`flighttest.thrust`;
+    :func:`~flighttest.ground.parameters.build_model` checks that it covers the run). The failed engine follows the
     first-order lag of HUANG 2011 eq. 25 from T_i0 toward its windmilling drag -C_D,wm q S:
     T = -D_wm + (T_i0 + D_wm) exp(-t / T_p).
     """
     lapse = 1.0 + params.speed_lapse * V_a + params.speed_lapse_2 * V_a * V_a
-    available = params.static_thrust * max(lapse, 0.0)
+    available = table_value(V_a, thrust_table) if thrust_table.shape[0] else params.static_thrust * max(lapse, 0.0)
     if i != params.failed_engine:
         return available
     drag = params.windmill_drag_coefficient * q * params.wing_area
@@ -79,11 +97,12 @@ def engine_thrust(i, t, V_a, q, params):
 
 
 @njit(cache=True, inline="always")
-def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust):
+def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust_table, thrust):
     """Thrust of each engine into ``thrust`` [N]; returns their sum [N] and moments L_T, M_T, N_T [N m].
 
     HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at
-    ``engine_lateral[i]`` (y_Ti, right positive) and ``engine_thrust_height[i]`` (l_T) above the CG [m].
+    ``engine_lateral[i]`` (y_Ti, right positive) and ``engine_thrust_height[i]`` (l_T) above the CG [m];
+    ``thrust_table``: the point's thrust table (:func:`engine_thrust`).
     """
     cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
     T_sum = 0.0
@@ -91,7 +110,7 @@ def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust
     L_T = 0.0
     M_T = 0.0
     for i in range(engine_lateral.shape[0]):
-        T_i = engine_thrust(i, t, V_a, q, params)
+        T_i = engine_thrust(i, t, V_a, q, params, thrust_table)
         thrust[i] = T_i
         T_sum += T_i
         N_T -= T_i * engine_lateral[i] * cphi
@@ -227,7 +246,8 @@ def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, 
     Loads
     """
     q, D, C, lift, L_A, N_A = aerodynamics(V_a, beta, r, delta_r, delta_a, params)
-    T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)
+    T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height,
+                                        tables.thrust_table, thrust)
     cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
     # eq. 3 with the airflow at beta, eq. 7: aerodynamic and thrust forces in body axes
     F_x = -D * math.cos(beta) + T_sum * cphi

@@ -20,6 +20,7 @@ from ..atmosphere import Atmosphere, cas_to_tas, isa
 from ..conditions import GroundConditions
 from ..constants import G0
 from ..critical_engine import engine_index
+from ..thrust import ground_run_thrust
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -99,6 +100,10 @@ class GroundTables(NamedTuple):
     tire_K: np.ndarray  #: tire table K [1/rad]
     rudder_schedule_q: np.ndarray  #: rudder-limit schedule, dynamic pressure [Pa] (empty: constant limit)
     rudder_schedule_limit: np.ndarray  #: rudder-limit schedule, limit [rad]
+    #: available thrust of one engine against airspeed at this point (:mod:`flighttest.thrust`): n
+    #: true airspeeds [m/s] ascending from 0, then the n thrusts [N] at them (one array: each array
+    #: the compiled calls pass costs time); empty: the polynomial of ``static_thrust``, ``speed_lapse*``
+    thrust_table: np.ndarray
 
 
 _FLOATS = frozenset(name for name, kind in get_type_hints(GroundParameters).items() if kind is float)
@@ -136,6 +141,7 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     failed_engine : str or None
         Name of the engine that fails; ``None`` runs with all engines.
     """
+    aircraft = aircraft.configured(conditions.configuration)
     missing = aircraft.missing_for("vmcg")
     if missing:
         raise ValueError(f"aircraft {aircraft.name!r} lacks data for V_MCG: {', '.join(missing)}")
@@ -151,7 +157,9 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     dxc = (x_cg - x_ref) / g.mac
     schedule = ctl.rudder_schedule
     nose = conditions.nose_wheel or gear.nose_wheel
-    v_r = aircraft.takeoff.rotation_speed if conditions.rotation_speed is None else conditions.rotation_speed
+    v_r = (aircraft.takeoff.rotation_speed_at(conditions.mass, conditions.altitude) if conditions.rotation_speed is None
+           else conditions.rotation_speed)
+    thrust = ground_run_thrust(prop, atm, conditions.altitude, v_r, conditions.wind_speed)
     values = dict(
         mass=conditions.mass,
         yaw_inertia=aircraft.mass.yaw_inertia_at(conditions.mass),
@@ -179,9 +187,9 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         C_l_beta=ga.C_l_beta,
         C_l_dr=ga.C_l_dr,
         C_l_da=ga.C_l_da,
-        static_thrust=prop.static_thrust * atm.density_ratio**prop.density_exponent,
-        speed_lapse=prop.speed_lapse,
-        speed_lapse_2=prop.speed_lapse_2,
+        static_thrust=thrust.static_thrust,
+        speed_lapse=thrust.speed_lapse,
+        speed_lapse_2=thrust.speed_lapse_2,
         thrust_angle=prop.installation_angle,
         spool_down_time_constant=prop.spool_down_time_constant,
         windmill_drag_coefficient=prop.windmill_coefficient(g.wing_area),
@@ -210,6 +218,7 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         tire_K=np.asarray(gear.tire.K, dtype=float),
         rudder_schedule_q=np.asarray(schedule.dynamic_pressure if schedule else [], dtype=float),
         rudder_schedule_limit=np.asarray(schedule.limit if schedule else [], dtype=float),
+        thrust_table=np.concatenate([thrust.table_tas, thrust.table_thrust]).astype(float),
     )
     model = GroundModel(params=params, tables=tables, engine_names=tuple(e.name for e in aircraft.engines),
                         failed_engine=None, atmosphere=atm, t_pd=conditions.t_pd)

@@ -1,0 +1,125 @@
+"""The tables an aircraft file may give: thrust table, flat rating, V_R schedule (validated, SI).
+
+Units, signs and sources of every field are in :mod:`flighttest.aircraft` and ``docs/thrust.md``.
+Axes are strictly ascending; the tables are read by linear interpolation without extrapolation
+(:mod:`flighttest.interpolation`, :mod:`flighttest.thrust`).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from .interpolation import bracket, interp_1d
+from .quantities import quantity
+from .units import FOOT
+
+__all__ = ["ThrustTable", "FlatRating", "RotationSchedule"]
+
+_Altitude = quantity("length", ge=-2000.0, le=15000.0)
+_Temperature = quantity("temperature", gt=0)
+_Thrust = quantity("force", ge=0)
+_Speed = quantity("speed", gt=0)
+_Mass = quantity("mass", gt=0)
+_Mach = Annotated[float, Field(ge=0, lt=1)]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _ascending(name: str, values: list[float], at_least: int = 1) -> None:
+    if len(values) < at_least:
+        raise ValueError(f"{name} needs at least {at_least} value{'s' if at_least > 1 else ''}")
+    if np.any(np.diff(values) <= 0):
+        raise ValueError(f"{name} must be strictly increasing (sorted, no repeats)")
+
+
+class ThrustTable(_Model):
+    """Maximum takeoff thrust of one engine against Mach x pressure altitude x OAT.
+
+    ``thrust[i][j][k]`` is the thrust at ``pressure_altitude[i]``, ``temperature[j]`` and
+    ``mach[k]``. Mach is the speed axis: at a given pressure altitude and OAT it is TAS / a, and
+    engine data (engine decks, JSBSim's tables) are tabulated against it.
+    """
+
+    mach: list[_Mach]  #: flight Mach numbers, ascending from 0 [-]
+    pressure_altitude: list[_Altitude]  #: ascending [m]; one value: that altitude only
+    temperature: list[_Temperature]  #: outside air temperature, ascending [K]; one value: that OAT only
+    thrust: list[list[list[_Thrust]]]  #: [altitude][temperature][mach], per engine [N]
+
+    @model_validator(mode="after")
+    def _check(self):
+        _ascending("mach", self.mach, 2)
+        if self.mach[0] != 0.0:
+            raise ValueError("the mach axis must start at 0 (a run starts from low airspeeds)")
+        _ascending("pressure_altitude", self.pressure_altitude)
+        _ascending("temperature", self.temperature)
+        shape = (len(self.pressure_altitude), len(self.temperature), len(self.mach))
+        found = np.shape(np.asarray(self.thrust, dtype=object)) if self.thrust else (0,)
+        if len(self.thrust) != shape[0] or any(len(row) != shape[1] for row in self.thrust) or any(
+                len(r) != shape[2] for row in self.thrust for r in row):
+            raise ValueError(f"thrust must be nested [pressure_altitude][temperature][mach], shape {shape}, found {found}")
+        return self
+
+
+class FlatRating(_Model):
+    """Flat-rating OAT against pressure altitude, and the thrust lapse above it (:mod:`flighttest.thrust`)."""
+
+    pressure_altitude: list[_Altitude]  #: ascending [m]
+    temperature: list[_Temperature]  #: flat-rating OAT T_FR at each altitude [K]
+    #: c, fraction of the flat-rated thrust lost per kelvin above T_FR [1/K] (typically 0.006 to
+    #: 0.01: Mattingly, Heiser, Pratt 2002, eq. 2.54, about 0.007 at takeoff Mach)
+    thrust_lapse: Annotated[float, Field(ge=0, le=0.05)]
+
+    @model_validator(mode="after")
+    def _check(self):
+        _ascending("pressure_altitude", self.pressure_altitude)
+        if len(self.temperature) != len(self.pressure_altitude):
+            raise ValueError("temperature needs one value per pressure_altitude")
+        return self
+
+
+class RotationSchedule(_Model):
+    """V_R (CAS) against weight, optionally x pressure altitude.
+
+    ``speed`` is a list over ``weight``; with ``pressure_altitude`` it is nested
+    ``speed[i][j]`` at ``pressure_altitude[i]`` and ``weight[j]``.
+    """
+
+    weight: list[_Mass]  #: takeoff mass, ascending [kg]
+    pressure_altitude: list[_Altitude] | None = None  #: ascending [m]
+    speed: list[_Speed] | list[list[_Speed]]  #: V_R, calibrated airspeed [m/s]
+
+    @model_validator(mode="after")
+    def _check(self):
+        _ascending("weight", self.weight, 2)
+        nested = bool(self.speed) and isinstance(self.speed[0], list)
+        if self.pressure_altitude is None:
+            if nested or len(self.speed) != len(self.weight):
+                raise ValueError("speed needs one value per weight (a list, nested only with pressure_altitude)")
+        else:
+            _ascending("pressure_altitude", self.pressure_altitude)
+            if not nested or len(self.speed) != len(self.pressure_altitude) or any(
+                    len(row) != len(self.weight) for row in self.speed):
+                raise ValueError("with pressure_altitude, speed is nested [pressure_altitude][weight]")
+        return self
+
+    def at(self, mass: float, altitude: float) -> float:
+        """V_R, CAS [m/s] at ``mass`` [kg] and pressure altitude ``altitude`` [m].
+
+        Raises
+        ------
+        flighttest.interpolation.OutsideTableError
+            Outside the weight or altitude axis.
+        """
+        def along_weight(speeds):
+            return interp_1d(self.weight, speeds, mass, "takeoff.rotation_speed.weight", "weight", "kg")
+
+        if self.pressure_altitude is None:
+            return along_weight(self.speed)
+        i, j, w = bracket(self.pressure_altitude, altitude, "takeoff.rotation_speed.pressure_altitude",
+                          "pressure altitude", "ft", scale=FOOT)
+        return (1.0 - w) * along_weight(self.speed[i]) + w * along_weight(self.speed[j])
