@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, PrivateAttr, Tag, model_validator
 
 from .aircraft_tables import FlatRating, RotationSchedule, ThrustTable
 from .configurations import Configuration, Name, build_configurations
@@ -300,7 +300,8 @@ class Takeoff(_Model):
 
     #: V_R, calibrated airspeed [m/s]; a run ends (liftoff) there. A speed, or a schedule against
     #: weight (optionally x pressure altitude), :class:`~flighttest.aircraft_tables.RotationSchedule`
-    rotation_speed: Speed | RotationSchedule
+    rotation_speed: Annotated[Annotated[Speed, Tag("speed")] | Annotated[RotationSchedule, Tag("schedule")],
+                              Discriminator(lambda v: "schedule" if isinstance(v, (dict, RotationSchedule)) else "speed")]
     #: light nose-wheel load the pilot holds with the elevator (HUANG 2011 eq. 23), as a fraction
     #: of the load on the wheels [-]
     nose_wheel_load: Fraction = 0.03

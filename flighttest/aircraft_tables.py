@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Annotated
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, model_validator
 
 from .interpolation import bracket, interp_1d
 from .quantities import quantity
@@ -91,7 +91,9 @@ class RotationSchedule(_Model):
 
     weight: list[_Mass]  #: takeoff mass, ascending [kg]
     pressure_altitude: list[_Altitude] | None = None  #: ascending [m]
-    speed: list[_Speed] | list[list[_Speed]]  #: V_R, calibrated airspeed [m/s]
+    #: V_R, calibrated airspeed [m/s]
+    speed: Annotated[Annotated[list[_Speed], Tag("by_weight")] | Annotated[list[list[_Speed]], Tag("by_altitude")],
+                     Discriminator(lambda v: "by_altitude" if v and isinstance(v[0], list) else "by_weight")]
 
     @model_validator(mode="after")
     def _check(self):
