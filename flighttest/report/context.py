@@ -19,7 +19,7 @@ from .. import __version__
 from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT, VMC_TO_VSR_LIMIT
 from ..store import read_run
 from ..units import FOOT, KNOT, POUND
-from . import provenance, vmca, vmcg
+from . import configurations, provenance, vmca, vmcg
 from .conditions import condition_columns, conditions_section, in_unit
 
 __all__ = ["build_context"]
@@ -64,7 +64,8 @@ def build_context(out_dir: str | Path) -> dict:
     -------
     dict
         Keys: ``title``, ``aircraft``, ``cover``, ``criteria``, ``conditions``, ``table1``,
-        ``details``, ``details_left_out``, ``matrix``, ``vmca``, ``failed``, ``manifest``. Speeds in
+        ``details``, ``details_left_out``, ``matrix``, ``vmca``, ``configurations`` (None with one
+        configuration), ``failed``, ``manifest``. Speeds in
         knots are calibrated airspeeds (KCAS) unless a key says ``ktas``.
 
     Raises
@@ -111,6 +112,7 @@ def build_context(out_dir: str | Path) -> dict:
         "details_left_out": n_left_out,
         "matrix": vmcg.matrix(vmcg_records, vmcg_columns, governing),
         "vmca": vmca.vmca(vmca_records),
+        "configurations": configurations.comparison(records),
         "failed": _failed(records),
         "manifest": provenance.manifest_rows(manifest),
     }

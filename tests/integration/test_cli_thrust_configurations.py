@@ -46,3 +46,16 @@ def test_unknown_configuration_and_points_outside_the_tables_exit_2(tmp_path, ca
     err = capsys.readouterr().err
     assert "points.0.configuration: expected a configuration of the aircraft (flaps_5, derated), found 'flaps_40'" in err
     assert "takeoff.rotation_speed.weight: the point's weight 85000 kg is outside the table, 60000 to 80000 kg" in err
+
+
+def test_report_compares_configurations(tmp_path):
+    path = write_files(tmp_path, [{"kind": "vmcg", "label": "base"},
+                                  {"kind": "vmcg", "label": "derated", "configuration": "derated"}])
+    out = tmp_path / "out"
+    assert main(["run", str(path), "-o", str(out), "--jobs", "1", "--no-pdf", "--no-rerun"]) == 0
+    from flighttest.report.context import build_context
+    table = build_context(out)["configurations"]
+    results = pd.read_csv(out / "results.csv")
+    assert table["configurations"] == ["flaps_5", "derated"]
+    assert table["rows"][0]["values"] == [f"{v:.1f} m/s" for v in results["vmcg_mps"]]
+    assert "Takeoff configurations compared" in (out / "report.html").read_text()
