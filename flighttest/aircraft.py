@@ -298,8 +298,7 @@ class Controls(_Model):
 class Takeoff(_Model):
     """Takeoff-run settings."""
 
-    #: V_R, calibrated airspeed [m/s]; a run ends (liftoff) there. A speed, or a schedule against
-    #: weight (optionally x pressure altitude), :class:`~flighttest.aircraft_tables.RotationSchedule`
+    #: V_R, CAS [m/s]; a run ends (liftoff) there. A speed, or a schedule (``RotationSchedule``)
     rotation_speed: Annotated[Annotated[Speed, Tag("speed")] | Annotated[RotationSchedule, Tag("schedule")],
                               Discriminator(lambda v: "schedule" if isinstance(v, (dict, RotationSchedule)) else "speed")]
     #: light nose-wheel load the pilot holds with the elevator (HUANG 2011 eq. 23), as a fraction
