@@ -82,17 +82,30 @@ def aircraft(out: Path) -> dict:
         if key in ("format", "name", "description"):
             continue
         si = used.get(key)
+        first = _first_leaf(given)
+        unit = _si_unit(first) if isinstance(first, str) else ""
         if isinstance(given, list):
-            unit = _si_unit(str(given[0])) if given and isinstance(given[0], str) else ""
-            given = ", ".join(str(g) for g in given)
-        else:
-            unit = _si_unit(given) if isinstance(given, str) else ""
+            given = _list_text(given, str)
         if isinstance(si, list):
-            si = ", ".join(f"{v:.6g}" for v in si)
+            si = _list_text(si, lambda v: f"{v:.6g}" if isinstance(v, float) else str(v))
         section, _, name = key.partition(".")
         rows.append({"section": section, "name": name or section, "given": given, "si": si, "unit": unit})
     return {"stored": True, "name": raw.get("name"), "description": raw.get("description", ""), "rows": rows,
             "nose_wheel_load": used.get("takeoff.nose_wheel_load"), "problem": problem}
+
+
+def _first_leaf(value: Any) -> Any:
+    """The first value that is not a list (a table's first entry), or None for an empty list."""
+    while isinstance(value, list):
+        if not value:
+            return None
+        value = value[0]
+    return value
+
+
+def _list_text(values: list, text) -> str:
+    """A list as text, ``text`` applied to each value; nested lists (tables) in brackets."""
+    return ", ".join(f"[{_list_text(v, text)}]" if isinstance(v, list) else text(v) for v in values)
 
 
 def campaign_title(out: Path, manifest: dict) -> str:
