@@ -30,6 +30,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from .quantities import quantity
+from .technique import AILERON_LAWS, ELEVATOR_LAWS, RUDDER_INPUTS
 from .yamlfile import load_yaml, validate
 
 __all__ = [
@@ -38,7 +39,10 @@ __all__ = [
     "Controls",
     "Engine",
     "GroundRunAerodynamics",
+    "PedalForce",
+    "Pilot",
     "Propulsion",
+    "SpoolDown",
     "TireCurve",
     "load_aircraft",
 ]
@@ -141,6 +145,32 @@ class Gear(_Model):
         return self
 
 
+class SpoolDown(_Model):
+    """The failed engine's thrust transient against time since the cut (generalises HUANG 2011 eq. 25).
+
+    ``thrust_fraction`` is the fraction of the transient still remaining,
+    (T(t) - T_end) / (T_i0 - T_end), with T_i0 the engine's available thrust and T_end its end state
+    (windmilling drag for a fuel cut, idle thrust for a throttle chop), both at the current airspeed and
+    density: 1 at the cut, falling to 0, interpolated linearly and held at 0 after the table.
+    ``thrust_fraction = exp(-t / T_p)`` is the time-constant law.
+    """
+
+    time: list[quantity("time", ge=0)]  #: time since the cut, ascending from 0 [s]
+    thrust_fraction: list[Annotated[float, Field(ge=0, le=1)]]  #: remaining fraction at each time [-]
+
+    @model_validator(mode="after")
+    def _check(self):
+        if len(self.time) != len(self.thrust_fraction) or len(self.time) < 2:
+            raise ValueError("time and thrust_fraction need the same length, at least two")
+        if self.time[0] != 0.0 or np.any(np.diff(self.time) <= 0):
+            raise ValueError("time must start at 0 s and be strictly increasing")
+        if self.thrust_fraction[0] != 1.0 or self.thrust_fraction[-1] != 0.0:
+            raise ValueError("thrust_fraction must start at 1 (the cut) and end at 0 (settled)")
+        if np.any(np.diff(self.thrust_fraction) > 0):
+            raise ValueError("thrust_fraction must not increase (the transient only decays)")
+        return self
+
+
 class Propulsion(_Model):
     """Engine data common to all engines.
 
@@ -155,7 +185,8 @@ class Propulsion(_Model):
     speed_lapse_2: PerSpeedSquared = 0.0  #: quadratic thrust lapse with airspeed [s^2/m^2]
     density_exponent: Annotated[float, Field(ge=0, le=2)] = 1.0  #: thrust ~ sigma**n [-]
     installation_angle: Angle = 0.0  #: thrust line nose-up angle phi_T [rad] (eq. 7)
-    spool_down_time_constant: Time  #: T_p of eq. 25 [s]
+    #: T_p of eq. 25 [s]: the failed engine's transient decays as exp(-t / T_p); give this or ``spool_down``
+    spool_down_time_constant: Time | None = None
     #: windmilling (or feathering) drag of a failed engine as a coefficient on wing area [-];
     #: give this or ``inlet_diameter``
     windmill_drag_coefficient: Annotated[float, Field(ge=0)] | None = None
@@ -166,6 +197,22 @@ class Propulsion(_Model):
     def _one_drag(self):
         if (self.windmill_drag_coefficient is None) == (self.inlet_diameter is None):
             raise ValueError("give exactly one of windmill_drag_coefficient and inlet_diameter")
+        return self
+
+    # --- engine failure (issue 12 item 2) ---
+    #: the failed engine's transient as a table against time since the cut (instead of ``spool_down_time_constant``)
+    spool_down: SpoolDown | None = None
+    #: net thrust of one engine at flight idle, sea-level ISA [N] (may be negative: ram drag), the end state of
+    #: ``engine_failure: idle``. Scaled with the density ratio (T_idle = idle_thrust sigma), constant with
+    #: airspeed: an estimate (idle fuel flow is scheduled, so the gross thrust follows the inlet density; the ram
+    #: drag that lowers it with speed is not modelled). Give the net idle thrust at the engine-failure speeds of
+    #: interest (the lowest, i.e. at the highest speed): a higher value lowers V_MCG.
+    idle_thrust: quantity("force") | None = None
+
+    @model_validator(mode="after")
+    def _one_spool_down(self):
+        if (self.spool_down_time_constant is None) == (self.spool_down is None):
+            raise ValueError("give exactly one of spool_down_time_constant and spool_down")
         return self
 
     def windmill_coefficient(self, wing_area: float) -> float:
@@ -187,6 +234,8 @@ class Engine(_Model):
     lateral: Length  #: lateral position of the thrust line, right positive [m]
     station: Length | None = None  #: station of the thrust point [m] (V_MCG only)
     height: PositiveLength | None = None  #: height of the thrust line above the ground [m] (V_MCG only)
+    #: factor on this engine's available thrust [-], e.g. a production-maximum engine (AMC 25.149) (V_MCG only)
+    thrust_scale: Annotated[float, Field(gt=0, le=2)] = 1.0
 
 
 class GroundRunAerodynamics(_Model):
@@ -250,6 +299,21 @@ class RudderSchedule(_Model):
         return self
 
 
+class PedalForce(_Model):
+    """Rudder pedal force, hinge-moment like: F_p = gradient |delta_r| q / dynamic_pressure.
+
+    The force of an unboosted rudder follows its hinge moment, ~ q delta_r; a boosted rudder's feel
+    system is often scheduled the same way. 25.149(e) limits it to 667 N (150 lbf).
+    """
+
+    gradient: quantity("force_per_angle", gt=0)  #: pedal force per rudder at ``dynamic_pressure`` [N/rad]
+    dynamic_pressure: quantity("pressure", gt=0)  #: dynamic pressure at which ``gradient`` holds [Pa]
+
+    def force(self, q, delta_r):
+        """Pedal force [N] at dynamic pressure ``q`` [Pa] and rudder ``delta_r`` [rad] (floats or arrays)."""
+        return self.gradient * np.abs(delta_r) * np.asarray(q) / self.dynamic_pressure
+
+
 class Controls(_Model):
     """Control limits (positive magnitudes) and first-order actuator lags (HUANG 2011, Fig. 3)."""
 
@@ -260,6 +324,7 @@ class Controls(_Model):
     aileron_time_constant: Time = 0.1  #: [s]
     elevator_limit: PositiveAngle  #: elevator travel either way [rad]
     elevator_time_constant: Time = 0.1  #: [s]
+    pedal_force: PedalForce | None = None  #: rudder pedal force relation (a V_MCG result: the peak pedal force)
 
     def rudder_limit_at(self, q):
         """Usable rudder [rad] at dynamic pressure ``q`` [Pa] (float or array): the lesser of the
@@ -280,6 +345,25 @@ class Takeoff(_Model):
     nose_wheel_load: Fraction = 0.03
 
 
+class Pilot(_Model):
+    """The pilot technique of the V_MCG test (HUANG 2011 eqs 21-23); a campaign point may override each.
+
+    Absent: full rudder as a step at t_pd, the elevator holding ``takeoff.nose_wheel_load``, the
+    aileron keeping the wings level (:mod:`flighttest.technique`, :mod:`flighttest.ground.pilot`).
+    """
+
+    rudder_input: Literal[RUDDER_INPUTS] = "step"  #: ``step`` or ``ramp`` (at ``rudder_rate``)
+    rudder_rate: quantity("angular_rate", gt=0) | None = None  #: rate of the ramp command [rad/s]
+    elevator_law: Literal[ELEVATOR_LAWS] = "hold_nose_load"  #: ``hold_nose_load``, ``fixed`` or ``forward_stick``
+    aileron_law: Literal[AILERON_LAWS] = "wings_level"  #: ``wings_level`` or ``neutral``
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.rudder_input == "ramp" and self.rudder_rate is None:
+            raise ValueError("rudder_input ramp needs rudder_rate, such as '60 deg/s'")
+        return self
+
+
 class Aircraft(_Model):
     """An aircraft file, validated, in SI."""
 
@@ -294,6 +378,7 @@ class Aircraft(_Model):
     aerodynamics: Aerodynamics
     controls: Controls
     takeoff: Takeoff | None = None
+    pilot: Pilot | None = None  #: pilot technique of V_MCG points (absent: today's laws)
 
     @model_validator(mode="after")
     def _check(self):

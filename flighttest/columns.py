@@ -19,7 +19,7 @@ from .atmosphere import isa
 from .units import FOOT, KNOT
 
 __all__ = ["Column", "COLUMNS", "CONDITIONS", "RESULT_COLUMNS", "column", "conditions_record", "result_row",
-           "display", "format_value", "vmcg_below_floor"]
+           "display", "format_value", "vmcg_below_floor", "ALWAYS"]
 
 Kind = Literal["vmcg", "vmca"]
 
@@ -30,6 +30,10 @@ def _scale(factor: float, offset: float = 0.0) -> Callable[[float], float]:
 
 def _same(x: Any) -> Any:
     return x
+
+
+#: :attr:`Column.id_default` of a condition that always counts in the point id.
+ALWAYS = object()
 
 
 @dataclass(frozen=True)
@@ -49,6 +53,10 @@ class Column:
     of_conditions: Callable[[Any], Any] | None = None
     #: for a result: how it is read from a point record (``docs/contracts.md``)
     of_record: Callable[[dict], Any] | None = None
+    #: for a condition added after campaigns existed: the value that reproduces a point written before
+    #: it; :func:`flighttest.campaign.identity.point_id` leaves the condition out at that value, so
+    #: that existing points keep their ids (:data:`ALWAYS`: the condition always counts)
+    id_default: Any = ALWAYS
 
     @property
     def is_condition(self) -> bool:
@@ -61,6 +69,14 @@ def _deg(x: float | None) -> float | None:
 
 def _kt(x: float | None) -> float | None:
     return None if x is None else x / KNOT
+
+
+def _peak(key: str, convert: Callable = _same) -> Callable[[dict], Any]:
+    return lambda record: convert((_part(record, "vmcg").get("peaks") or {}).get(key))
+
+
+def _deg_s(x: float | None) -> float | None:
+    return None if x is None else math.degrees(x)
 
 
 def _part(record: dict, part: str) -> dict:
@@ -135,6 +151,25 @@ COLUMNS: tuple[Column, ...] = (
     Column("deviation_at", "Deviation at", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.deviation_at),
     Column("integration_step_s", "Integration step", "s", "s", 3, kinds=("vmcg",),
            of_conditions=lambda c: c.integration_step),
+    # test technique, engine failure, runway (issue 12, flighttest.technique); None: the aircraft file's value
+    Column("rudder_input", "Rudder input", "", "", 0, "text", kinds=("vmcg",),
+           of_conditions=lambda c: c.rudder_input, id_default="step"),
+    Column("rudder_rate_deg_s", "Rudder rate", "deg/s", "deg/s", 1, kinds=("vmcg",),
+           of_conditions=lambda c: _deg_s(c.rudder_rate), id_default=None),
+    Column("elevator_law", "Elevator law", "", "", 0, "text", kinds=("vmcg",),
+           of_conditions=lambda c: c.elevator_law, id_default="hold_nose_load"),
+    Column("aileron_law", "Aileron law", "", "", 0, "text", kinds=("vmcg",),
+           of_conditions=lambda c: c.aileron_law, id_default="wings_level"),
+    Column("engine_failure", "Engine failure", "", "", 0, "text", kinds=("vmcg",),
+           of_conditions=lambda c: c.engine_failure, id_default="fuel_cut"),
+    Column("thrust_scale", "Thrust scale", "", "", 3, kinds=("vmcg",),
+           of_conditions=lambda c: c.thrust_scale, id_default=1.0),
+    Column("spool_down_time_constant_s", "Spool-down time constant", "s", "s", 2, kinds=("vmcg",),
+           of_conditions=lambda c: c.spool_down_time_constant, id_default=None),
+    Column("rudder_time_constant_s", "Rudder time constant", "s", "s", 3, kinds=("vmcg",),
+           of_conditions=lambda c: c.rudder_time_constant, id_default=None),
+    Column("runway_friction_factor", "Runway friction factor", "", "", 2, kinds=("vmcg",),
+           of_conditions=lambda c: c.runway_friction_factor, id_default=1.0),
     Column("bank_deg", "Bank", "deg", "deg", 1, kinds=("vmca",), of_conditions=lambda c: math.degrees(c.bank)),
     Column("thrust_N", "Asymmetric thrust", "N", "kN", 1, to_display=_scale(1000.0), kinds=("vmca",),
            of_conditions=lambda c: c.thrust),
@@ -152,6 +187,16 @@ COLUMNS: tuple[Column, ...] = (
     Column("window_low_mps", "Window low", "m/s", "m/s", 1, of_record=_window(0)),
     Column("window_high_mps", "Window high", "m/s", "m/s", 1, of_record=_window(1)),
     Column("failed_engine", "Failed engine", "", "", 0, "text", of_record=_failed_engine),
+    # peaks of the governing run, cut to completed recovery (flighttest.results.RunPeaks)
+    Column("v1_mcg_mps", "V1(MCG)", "m/s", "m/s", 1, of_record=_peak("V1_mcg")),
+    Column("v1_mcg_kt", "V1(MCG)", "kt", "KCAS", 1, of_record=_peak("V1_mcg", _kt)),
+    Column("peak_rudder_deg", "Peak rudder", "deg", "deg", 1, of_record=_peak("rudder", _deg)),
+    Column("peak_heading_deg", "Peak heading change", "deg", "deg", 2, of_record=_peak("heading", _deg)),
+    Column("peak_yaw_rate_deg_s", "Peak yaw rate", "deg/s", "deg/s", 2, of_record=_peak("yaw_rate", _deg_s)),
+    Column("peak_beta_k_deg", "Peak path sideslip", "deg", "deg", 2, of_record=_peak("beta_k", _deg)),
+    Column("min_nose_wheel_load_N", "Minimum nose-wheel load", "N", "kN", 1, to_display=_scale(1000.0),
+           of_record=_peak("min_nose_wheel_load")),
+    Column("peak_pedal_force_N", "Peak pedal force", "N", "N", 0, of_record=_peak("pedal_force")),
     # vmca (TAS unless named cas)
     Column("vmca_mps", "V_MCA (TAS)", "m/s", "m/s", 1, of_record=_vmca("V_mca_tas")),
     Column("vmca_kt", "V_MCA (TAS)", "kt", "KTAS", 1, of_record=_vmca("V_mca_tas", _kt)),

@@ -48,6 +48,20 @@ class GroundConditions:
     deviation_at: Literal["cg", "main_gear"] = "cg"
     #: time step of the fixed-step integration of every engine-failure run of the point [s]
     integration_step: float = INTEGRATION_STEP
+    # --- test technique, engine failure, runway (issue 12; flighttest.technique) ---
+    #: rudder command: ``step`` or ``ramp``; None: the aircraft file's ``pilot.rudder_input`` (else ``step``)
+    rudder_input: str | None = None
+    rudder_rate: float | None = None  #: rate of the ramp command [rad/s]; None: the aircraft file's
+    #: ``hold_nose_load``, ``fixed`` or ``forward_stick``; None: the aircraft file's (else ``hold_nose_load``)
+    elevator_law: str | None = None
+    aileron_law: str | None = None  #: ``wings_level`` or ``neutral``; None: the aircraft file's (else ``wings_level``)
+    #: how the engine fails: ``fuel_cut`` (decays to windmilling drag) or ``idle`` (to ``propulsion.idle_thrust``)
+    engine_failure: str = "fuel_cut"
+    thrust_scale: float = 1.0  #: factor on every engine's available thrust [-]
+    spool_down_time_constant: float | None = None  #: T_p [s]; None: the aircraft file's
+    rudder_time_constant: float | None = None  #: T_r [s]; None: the aircraft file's
+    #: factor on the tire side-force curve K(beta) [-]: 1 dry; below 1 a wet or contaminated runway
+    runway_friction_factor: float = 1.0
 
     @property
     def crosswind(self) -> float:

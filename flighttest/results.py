@@ -17,6 +17,7 @@ __all__ = [
     "RunSummary",
     "EngineFailureRun",
     "BalanceResult",
+    "RunPeaks",
     "VmcgResult",
     "VmcaResult",
 ]
@@ -127,6 +128,24 @@ class BalanceResult:
 
 
 @dataclass(frozen=True)
+class RunPeaks:
+    """What a test team plans with, from the governing run at V_MCG, over the run as integrated: from
+    the cut to completed recovery (or the liftoff that ends it). Magnitudes; SI, angles rad."""
+
+    V1_mcg: float  #: V1(MCG): V_EF plus the speed gained during t_pd, i.e. the airspeed at t_pd, CAS [m/s]
+    rudder: float  #: largest |delta_r| [rad]
+    heading: float  #: largest |psi|, heading change from the runway direction [rad]
+    yaw_rate: float  #: largest |r| [rad/s]
+    beta_k: float  #: largest |beta_k|, path sideslip [rad]
+    min_nose_wheel_load: float  #: smallest nose-gear normal load [N]
+    #: largest rudder pedal force [N] by ``controls.pedal_force``; None when the aircraft file gives none
+    pedal_force: float | None = None
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
 class VmcgResult:
     """V_MCG of one test point by the dynamic aircraft-pilot simulation."""
 
@@ -142,6 +161,7 @@ class VmcgResult:
     governing: EngineFailureRun | None  #: the run at V_mcg (with its history)
     reason: str = ""  #: why control was not demonstrable, in words
     tolerance: float = 0.1  #: speed tolerance of the search [m/s]
+    peaks: RunPeaks | None = None  #: peaks of the governing run (``ok`` results)
 
     @property
     def below_floor(self) -> bool:
@@ -165,6 +185,7 @@ class VmcgResult:
             "tolerance": self.tolerance,
             "runs": [run.summary.to_dict() for run in self.runs],
             "governing": self.governing.summary.to_dict() if self.governing else None,
+            "peaks": self.peaks.to_dict() if self.peaks else None,
         }
 
 

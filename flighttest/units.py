@@ -38,7 +38,7 @@ class UnitError(ValueError):
 
 # Pint counts angles as dimensionless, so "0.1 deg" would pass as a "per angle" derivative; the
 # power of the radian in the root units is checked separately.
-_ANGLE_POWER = {"angle": 1, "per_angle": -1}
+_ANGLE_POWER = {"angle": 1, "per_angle": -1, "angular_rate": 1, "force_per_angle": -1}
 
 # name -> (SI unit, example shown in error messages)
 DIMENSIONS: dict[str, tuple[str, str]] = {
@@ -51,6 +51,8 @@ DIMENSIONS: dict[str, tuple[str, str]] = {
     "pressure": ("Pa", "1013.25 hPa"),
     "angle": ("rad", "25 deg"),
     "per_angle": ("1/rad", "0.1 1/deg"),
+    "angular_rate": ("rad/s", "60 deg/s"),
+    "force_per_angle": ("N/rad", "10 N/deg"),
     "per_speed": ("s/m", "0.002 s/m"),
     "per_speed_squared": ("s**2/m**2", "1e-5 s^2/m^2"),
     "inertia": ("kg*m**2", "2.6e6 kg*m^2"),

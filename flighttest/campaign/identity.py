@@ -17,6 +17,7 @@ from typing import Any, Iterable
 
 from .. import __version__
 from .. import sources
+from ..columns import ALWAYS, column
 
 __all__ = ["label", "point_id", "input_hash", "digest", "file_sha256"]
 
@@ -43,8 +44,18 @@ def _canonical_record(record: dict[str, Any]) -> dict[str, Any]:
 
 
 def point_id(kind: str, record: dict[str, Any]) -> str:
-    """``<kind>-<10 hex digits>`` from the kind and the conditions record (``columns.conditions_record``)."""
-    return f"{kind}-" + digest({"kind": kind, **_canonical_record(record)})[:10]
+    """``<kind>-<10 hex digits>`` from the kind and the conditions record (``columns.conditions_record``).
+
+    A condition at its column's ``id_default`` (a condition added later, at the value that reproduces
+    the points written before it) is left out, so that those points keep their ids.
+    """
+    kept = {k: v for k, v in record.items() if not _at_id_default(k, v)}
+    return f"{kind}-" + digest({"kind": kind, **_canonical_record(kept)})[:10]
+
+
+def _at_id_default(name: str, value: Any) -> bool:
+    col = column(name)
+    return col is not None and col.id_default is not ALWAYS and value == col.id_default
 
 
 def input_hash(point_id: str, record: dict[str, Any], aircraft_digest: str) -> str:

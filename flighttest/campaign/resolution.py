@@ -17,6 +17,7 @@ from ..conditions import INTEGRATION_STEP, AirConditions, GroundConditions
 from ..constants import DEVIATION_LIMIT
 from ..errors import Problem
 from ..yamlfile import line_of
+from ..technique import technique, technique_problems
 from .schema import CONDITION_KINDS
 
 if TYPE_CHECKING:
@@ -27,6 +28,8 @@ if TYPE_CHECKING:
 
 __all__ = ["DEFAULT_T_PD", "DEFAULT_BANK", "resolve"]
 
+#: The campaign keys that choose a pilot law (:func:`flighttest.technique.technique`).
+_TECHNIQUE = ("rudder_input", "rudder_rate", "elevator_law", "aileron_law")
 #: Default pilot delay [s] and V_MCA bank angle [rad] when the campaign gives none.
 DEFAULT_T_PD = 1.5
 DEFAULT_BANK = math.radians(5.0)
@@ -85,7 +88,10 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
     common = dict(mass=values["weight"], altitude=altitude, delta_isa=delta_isa, failed_engine=engine)
     if kind == "vmca":
         return AirConditions(bank=values.get("bank", DEFAULT_BANK), thrust=values.get("thrust"), **common), []
-    return GroundConditions(
+    # The pilot laws as used (the point's, else the aircraft file's pilot section, else today's); the
+    # overrides stay None when not given (the aircraft's value applies, and existing point ids stay).
+    laws = technique(aircraft, GroundConditions(mass=0.0, cg=0.0, **{k: values[k] for k in _TECHNIQUE if k in values}))
+    conditions = GroundConditions(
         cg=values.get("cg", aircraft.aerodynamics.reference_cg),
         t_pd=values.get("t_pd", DEFAULT_T_PD),
         wind_speed=values.get("wind_speed", 0.0),
@@ -96,5 +102,17 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
         deviation_limit=values.get("deviation_limit", DEVIATION_LIMIT),
         deviation_at=values.get("deviation_at", "cg"),
         integration_step=values.get("integration_step", INTEGRATION_STEP),
+        rudder_input=laws.rudder_input,
+        rudder_rate=laws.rudder_rate,
+        elevator_law=laws.elevator_law,
+        aileron_law=laws.aileron_law,
+        engine_failure=values.get("engine_failure", "fuel_cut"),
+        thrust_scale=values.get("thrust_scale", 1.0),
+        spool_down_time_constant=values.get("spool_down_time_constant"),
+        rudder_time_constant=values.get("rudder_time_constant"),
+        runway_friction_factor=values.get("runway_friction_factor", 1.0),
         **common,
-    ), []
+    )
+    for key, message in technique_problems(aircraft, conditions):
+        problem(key, message)
+    return (None, problems) if problems else (conditions, [])

@@ -16,6 +16,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from ..conditions import INTEGRATION_STEP_BOUNDS
 from ..quantities import QuantitySpec
+from ..technique import AILERON_LAWS, ELEVATOR_LAWS, ENGINE_FAILURES, RUDDER_INPUTS
 from .expansion import expand_range
 
 __all__ = ["FORMAT", "CONDITION_SPECS", "CONDITION_KINDS", "Reference", "PointSpec", "MatrixSpec", "CampaignFile"]
@@ -68,6 +69,21 @@ CONDITION_SPECS: dict[str, Any] = {
     "failed_engine": Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")],
     "nose_wheel": _choice("fixed", "castoring"),
     "deviation_at": _choice("cg", "main_gear"),
+    # test technique, engine failure, runway (issue 12; flighttest.technique)
+    "rudder_input": _choice(*RUDDER_INPUTS),
+    "rudder_rate": QuantitySpec("angular_rate", gt=0.0, le=math.radians(1000.0),
+                                expected="a rudder rate from 0 to 1000 deg/s such as '60 deg/s'"),
+    "elevator_law": _choice(*ELEVATOR_LAWS),
+    "aileron_law": _choice(*AILERON_LAWS),
+    "engine_failure": _choice(*ENGINE_FAILURES),
+    "thrust_scale": QuantitySpec("ratio", ge=0.5, le=1.5, bare_number=True,
+                                 expected="a thrust factor from 0.5 to 1.5 such as 1.03"),
+    "spool_down_time_constant": QuantitySpec("time", gt=0.0, le=20.0,
+                                             expected="a spool-down time constant from 0 to 20 s such as '0.6 s'"),
+    "rudder_time_constant": QuantitySpec("time", gt=0.0, le=5.0,
+                                         expected="a rudder time constant from 0 to 5 s such as '0.15 s'"),
+    "runway_friction_factor": QuantitySpec("ratio", ge=0.05, le=1.5, bare_number=True,
+                                           expected="a runway friction factor from 0.05 to 1.5 such as 0.5 (1 dry)"),
 }
 
 #: Which point kinds use which condition key.
@@ -75,7 +91,9 @@ CONDITION_KINDS: dict[str, frozenset[str]] = {
     **{k: frozenset({"vmcg", "vmca"}) for k in ("weight", "altitude", "temperature", "delta_isa", "failed_engine")},
     **{k: frozenset({"vmcg"}) for k in ("cg", "t_pd", "wind_speed", "wind_from", "rolling_friction",
                                          "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at",
-                                         "integration_step")},
+                                         "integration_step", "rudder_input", "rudder_rate", "elevator_law",
+                                         "aileron_law", "engine_failure", "thrust_scale", "spool_down_time_constant",
+                                         "rudder_time_constant", "runway_friction_factor")},
     **{k: frozenset({"vmca"}) for k in ("bank", "thrust")},
 }
 

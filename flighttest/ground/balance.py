@@ -1,11 +1,13 @@
 """Static balance-equation V_MCG (HUANG 2011 section 7, after its ref. [4]).
 
-With the critical engine failed (windmilling), the others at maximum takeoff thrust and full
+With the critical engine failed (windmilling after a fuel cut, at idle after a throttle chop), the others at maximum takeoff thrust and full
 rudder away from the failed engine, the airplane runs straight (r = 0, no turn) when the side
 force and the yawing moment balance; the aileron keeps the wings level (rolling moment zero).
 V_MCG(balance) is the lowest airspeed at which a sideslip balances both. The forces and moments
 are those of the simulation (:func:`flighttest.ground.forces.forces_and_moments`), taken in a
-straight run without wind (r = 0, path along the airflow) with the failed engine spooled down.
+straight run without wind (r = 0, path along the airflow) with the failed engine spooled down to
+the same end state as the dynamic run, at the point's thrust scale. The pilot's aileron and elevator
+of ``with_tires`` follow the point's laws (:mod:`flighttest.ground.pilot`).
 
 ``aero_thrust`` (the default, as ref. [4], an in-air method): aerodynamic and thrust forces only.
 The side-force balance is taken in body axes, where the thrust has no component, as in straight
@@ -29,7 +31,7 @@ from ..critical_engine import engines_to_evaluate, most_adverse
 from ..results import BalanceResult
 from .forces import forces_and_moments, thrust_loads
 from .parameters import GroundModel, GroundParameters, build_model
-from .pilot import aileron_command, elevator_command, full_rudder
+from .pilot import FIXED, HOLD_NOSE_LOAD, aileron_command, elevator_command, full_rudder
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -40,7 +42,8 @@ _METHODS = ("aero_thrust", "with_tires")
 
 
 #: Time since the cut at which the balance takes the thrust [s]: the failed engine has spooled
-#: down to its windmilling drag (eq. 25 as t -> infinity).
+#: down to the end state of the dynamic run (eq. 25 as t -> infinity): windmilling drag for
+#: ``engine_failure: fuel_cut``, idle thrust for ``idle`` (:func:`flighttest.ground.forces.engine_thrust`).
 _SPOOLED_DOWN = math.inf
 
 
@@ -61,6 +64,9 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
         the airplane straight), negative when the rudder has margin; beta_k [rad]; rudder [rad].
     """
     params = model.params
+    if params.elevator_law == FIXED:
+        # the elevator held from before the cut: in a static balance, what holds the nose load at this speed
+        params = params._replace(elevator_law=HOLD_NOSE_LOAD)
     side = params.rudder_sign
     q = 0.5 * params.air_density * V_a * V_a
     qSb = q * params.wing_area * params.span
@@ -74,7 +80,7 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
                                   tables, on_wheels, thrust)
 
     if method == "aero_thrust":
-        L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)[1]
+        L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables, thrust)[1]
         beta, delta_a = _solve_beta_aileron(params, delta_r, L_T, qSb)
         return side * loads(beta, delta_a, 0.0, False).N, beta, delta_r
     if method != "with_tires":

@@ -18,8 +18,13 @@ from typing import NamedTuple
 
 from numba import njit
 
-__all__ = ["airflow", "aerodynamics", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
+from ..technique import ENGINE_FAILURES
+
+__all__ = ["airflow", "aerodynamics", "spool_down_remaining", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
            "Loads", "forces_and_moments"]
+
+#: Law index of a throttle chop to idle (compile-time constant).
+IDLE = ENGINE_FAILURES.index("idle")
 
 
 @njit(cache=True, inline="always")
@@ -62,36 +67,63 @@ def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
 
 
 @njit(cache=True, inline="always")
-def engine_thrust(i, t, V_a, q, params):
-    """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
+def spool_down_remaining(t, params, spool_time, spool_fraction):
+    """Fraction of the failed engine's thrust transient left at ``t`` [s] after the cut [-].
 
-    ``V_a`` airspeed [m/s], ``q`` dynamic pressure [Pa]. Available thrust
-    T_i0(V_a) = T0 (1 + k1 V_a + k2 V_a^2), not below zero. The failed engine follows the
-    first-order lag of HUANG 2011 eq. 25 from T_i0 toward its windmilling drag -C_D,wm q S:
-    T = -D_wm + (T_i0 + D_wm) exp(-t / T_p).
+    exp(-t / T_p) (HUANG 2011 eq. 25), or the aircraft's table (``spool_time`` [s],
+    ``spool_fraction`` [-]; empty: the time constant) interpolated linearly and held past its end.
     """
-    lapse = 1.0 + params.speed_lapse * V_a + params.speed_lapse_2 * V_a * V_a
-    available = params.static_thrust * max(lapse, 0.0)
-    if i != params.failed_engine:
-        return available
-    drag = params.windmill_drag_coefficient * q * params.wing_area
-    return -drag + (available + drag) * math.exp(-t / params.spool_down_time_constant)
+    n = spool_time.shape[0]
+    if n == 0:
+        return math.exp(-t / params.spool_down_time_constant)
+    if t >= spool_time[n - 1]:
+        return spool_fraction[n - 1]
+    j = 0
+    while spool_time[j + 1] <= t:
+        j += 1
+    w = (t - spool_time[j]) / (spool_time[j + 1] - spool_time[j])
+    return spool_fraction[j] + w * (spool_fraction[j + 1] - spool_fraction[j])
 
 
 @njit(cache=True, inline="always")
-def thrust_loads(t, V_a, q, params, engine_lateral, engine_thrust_height, thrust):
+def engine_thrust(i, t, V_a, q, params, tables):
+    """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
+
+    ``V_a`` airspeed [m/s], ``q`` dynamic pressure [Pa]. Available thrust
+    T_i0(V_a) = s_i T0 (1 + k1 V_a + k2 V_a^2), not below zero, s_i the engine's thrust scale
+    (``tables.thrust_scale``). The failed engine decays from T_i0 toward its end state T_end with
+    the remaining fraction f(t) of :func:`spool_down_remaining` (HUANG 2011 eq. 25 generalised):
+    T = T_end + (T_i0 - T_end) f(t), T_end = -C_D,wm q S (``fuel_cut``: windmilling drag) or the
+    idle thrust (``idle``: throttle chop).
+    """
+    lapse = 1.0 + params.speed_lapse * V_a + params.speed_lapse_2 * V_a * V_a
+    available = params.static_thrust * max(lapse, 0.0)
+    scaled = tables.thrust_scale[i] * available
+    if i != params.failed_engine:
+        return scaled
+    if params.engine_failure == IDLE:
+        end = params.idle_thrust
+    else:
+        end = -params.windmill_drag_coefficient * q * params.wing_area
+    return end + (scaled - end) * spool_down_remaining(t, params, tables.spool_time, tables.spool_fraction)
+
+
+@njit(cache=True, inline="always")
+def thrust_loads(t, V_a, q, params, tables, thrust):
     """Thrust of each engine into ``thrust`` [N]; returns their sum [N] and moments L_T, M_T, N_T [N m].
 
     HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at
-    ``engine_lateral[i]`` (y_Ti, right positive) and ``engine_thrust_height[i]`` (l_T) above the CG [m].
+    ``tables.engine_lateral[i]`` (y_Ti, right positive) and ``tables.engine_thrust_height[i]`` (l_T)
+    above the CG [m].
     """
+    engine_lateral, engine_thrust_height = tables.engine_lateral, tables.engine_thrust_height
     cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
     T_sum = 0.0
     N_T = 0.0
     L_T = 0.0
     M_T = 0.0
     for i in range(engine_lateral.shape[0]):
-        T_i = engine_thrust(i, t, V_a, q, params)
+        T_i = engine_thrust(i, t, V_a, q, params, tables)
         thrust[i] = T_i
         T_sum += T_i
         N_T -= T_i * engine_lateral[i] * cphi
@@ -227,7 +259,7 @@ def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, 
     Loads
     """
     q, D, C, lift, L_A, N_A = aerodynamics(V_a, beta, r, delta_r, delta_a, params)
-    T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables.engine_lateral, tables.engine_thrust_height, thrust)
+    T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables, thrust)
     cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
     # eq. 3 with the airflow at beta, eq. 7: aerodynamic and thrust forces in body axes
     F_x = -D * math.cos(beta) + T_sum * cphi

@@ -27,6 +27,7 @@ from numba import njit
 
 from .forces import airflow
 from .model import N_STATE, Output, State, derivatives
+from .pilot import RAMP, rudder_target
 
 __all__ = ["integrate", "steady_elevator", "ENDED_BY", "FAULTS", "SETTLED", "BETA_K_MAX", "YAW_RATE_MAX",
            "TIRE_MODE_STEP"]
@@ -54,6 +55,25 @@ def _lag(delta0, command, decay):
     return command + (delta0 - command) * decay
 
 
+@njit(cache=True, inline="always")
+def _lag_ramp(delta0, command, rate, travel, tau, T):
+    """Exact first-order lag (time constant ``T``) driven by a ramp command, after ``tau`` [s].
+
+    The command starts at ``command`` and moves at ``rate`` [rad/s] until it has moved ``travel``
+    (same sign as the rate), then stays. For a command c0 + s u the lag gives
+    delta(u) = c0 + s (u - T) + (delta0 - c0 + s T) exp(-u / T); past the end of the ramp, the
+    constant-command lag from there.
+    """
+    if rate == 0.0:
+        return _lag(delta0, command, math.exp(-tau / T))
+    u_end = travel / rate
+    u = min(tau, u_end)
+    delta = command + rate * (u - T) + (delta0 - command + rate * T) * math.exp(-u / T)
+    if tau > u_end:
+        delta = _lag(delta, command + travel, math.exp(-(tau - u_end) / T))
+    return delta
+
+
 @njit(cache=True)
 def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new_state):
     """One step of ``h`` [s] from ``state`` at ``t`` into ``new_state``, ``k1`` and ``outputs_start`` given.
@@ -73,9 +93,21 @@ def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outpu
     e_a = math.exp(-0.5 * h / params.aileron_time_constant)
     e_e = math.exp(-0.5 * h / params.elevator_time_constant)
     d_r, d_a, d_e = state[State.DELTA_R], state[State.DELTA_A], state[State.DELTA_E]
+    # A ramp command moves within the step: its lag is solved exactly for the ramp (to its end at
+    # full rudder, taken at the step's dynamic pressure); a step command is constant over the step.
+    ramp = reacted and params.rudder_input == RAMP
+    if ramp:
+        travel = rudder_target(reacted, outputs_start[Output.Q], params, tables.rudder_schedule_q,
+                               tables.rudder_schedule_limit) - c_r
+        rate = math.copysign(params.rudder_rate, travel) if travel != 0.0 else 0.0
+        r_half = _lag_ramp(d_r, c_r, rate, travel, 0.5 * h, params.rudder_time_constant)
+        r_end = _lag_ramp(d_r, c_r, rate, travel, h, params.rudder_time_constant)
+    else:
+        r_half = _lag(d_r, c_r, e_r)
+        r_end = _lag(d_r, c_r, e_r * e_r)
     for j in range(_N_KINEMATIC):
         tmp[j] = state[j] + 0.5 * h * k1[j]
-    tmp[State.DELTA_R] = _lag(d_r, c_r, e_r)
+    tmp[State.DELTA_R] = r_half
     tmp[State.DELTA_A] = _lag(d_a, c_a, e_a)
     tmp[State.DELTA_E] = _lag(d_e, c_e, e_e)
     derivatives(t + 0.5 * h, tmp, reacted, params, tables, k2, outputs)
@@ -84,7 +116,7 @@ def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outpu
     derivatives(t + 0.5 * h, tmp, reacted, params, tables, k3, outputs)
     for j in range(_N_KINEMATIC):
         tmp[j] = state[j] + h * k3[j]
-    tmp[State.DELTA_R] = _lag(d_r, c_r, e_r * e_r)
+    tmp[State.DELTA_R] = r_end
     tmp[State.DELTA_A] = _lag(d_a, c_a, e_a * e_a)
     tmp[State.DELTA_E] = _lag(d_e, c_e, e_e * e_e)
     derivatives(t + h, tmp, reacted, params, tables, k4, outputs)
@@ -93,6 +125,32 @@ def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outpu
     new_state[State.DELTA_R] = tmp[State.DELTA_R]
     new_state[State.DELTA_A] = tmp[State.DELTA_A]
     new_state[State.DELTA_E] = tmp[State.DELTA_E]
+
+
+@njit(cache=True)
+def _spool_settled(params, spool_time, spool_fraction, log_settled):
+    """Time [s] after the cut from which the failed engine's remaining transient is below SETTLED.
+
+    T_p ln(1 / SETTLED) for the time constant; for the table, where its linear interpolation
+    falls to SETTLED.
+    """
+    n = spool_time.shape[0]
+    if n == 0:
+        return params.spool_down_time_constant * log_settled
+    for j in range(n - 1):
+        if spool_fraction[j + 1] <= SETTLED:
+            f0, f1 = spool_fraction[j], spool_fraction[j + 1]
+            w = (f0 - SETTLED) / (f0 - f1) if f0 > SETTLED else 0.0
+            return spool_time[j] + w * (spool_time[j + 1] - spool_time[j])
+    return spool_time[n - 1]
+
+
+@njit(cache=True)
+def _ramp_time(params):
+    """Longest time [s] the ramp command takes from its pre-failure value to full rudder (0 for a step)."""
+    if params.rudder_input != RAMP:
+        return 0.0
+    return (params.rudder_limit + abs(params.rudder_trim)) / params.rudder_rate
 
 
 @njit(cache=True)
@@ -174,8 +232,9 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
     # Completed recovery needs the failed engine's transient thrust, and the rudder and aileron
     # after the reaction, within SETTLED of their initial amounts (eq. 25 and the lags).
     log_settled = math.log(1.0 / SETTLED)
-    t_settled = max(params.spool_down_time_constant * log_settled,
-                    t_pd + max(params.rudder_time_constant, params.aileron_time_constant) * log_settled)
+    t_settled = max(_spool_settled(params, tables.spool_time, tables.spool_fraction, log_settled),
+                    t_pd + _ramp_time(params) + max(params.rudder_time_constant, params.aileron_time_constant)
+                    * log_settled)
     t = 0.0
     n_rec = 0
     d_max, t_dmax, x_dmax = 0.0, 0.0, 0.0

@@ -112,7 +112,7 @@ def derivatives(t, state, reacted, params, tables, d_state, outputs):
     d_state[State.R] = loads.N / params.yaw_inertia
     # Pilot and actuators (eqs 21-23, Fig. 3).
     q = loads.q
-    rudder = rudder_command(reacted, q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    rudder = rudder_command(reacted, t, q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
     aileron = aileron_command(reacted, q * params.wing_area * params.span, loads.L_without_aileron, params)
     elevator = elevator_command(loads.wheel_load, loads.M_0, loads.M_de, params)
     d_state[State.DELTA_R] = (rudder - delta_r) / params.rudder_time_constant

@@ -12,7 +12,7 @@ direction. Symbols are those of HUANG 2011 and ``docs/nomenclature.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, NamedTuple, get_type_hints
+from typing import TYPE_CHECKING, Any, NamedTuple, get_type_hints
 
 import numpy as np
 
@@ -20,6 +20,7 @@ from ..atmosphere import Atmosphere, cas_to_tas, isa
 from ..conditions import GroundConditions
 from ..constants import G0
 from ..critical_engine import engine_index
+from ..technique import AILERON_LAWS, ELEVATOR_LAWS, ENGINE_FAILURES, RUDDER_INPUTS, technique, technique_problems
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -84,6 +85,15 @@ class GroundParameters(NamedTuple):
     failed_engine: int  #: index of the failed engine, :data:`NO_ENGINE` for none
     rudder_trim: float  #: rudder held before the reaction (crosswind trim) [rad]
     rotation_speed_tas: float  #: V_R as true airspeed [m/s]
+    # --- pilot technique and engine failure (issue 12; law indices into flighttest.technique's tuples) ---
+    t_pd: float  #: pilot's reaction after the cut [s] (start of the ramp rudder)
+    rudder_input: int  #: index into ``technique.RUDDER_INPUTS`` (0 step, 1 ramp)
+    rudder_rate: float  #: rate of the ramp command [rad/s] (0 for a step)
+    elevator_law: int  #: index into ``technique.ELEVATOR_LAWS`` (0 hold_nose_load, 1 fixed, 2 forward_stick)
+    elevator_fixed: float  #: the pre-cut elevator the ``fixed`` law holds [rad] (set by the run)
+    aileron_law: int  #: index into ``technique.AILERON_LAWS`` (0 wings_level, 1 neutral)
+    engine_failure: int  #: index into ``technique.ENGINE_FAILURES`` (0 fuel_cut, 1 idle)
+    idle_thrust: float  #: net idle thrust of the failed engine at this density [N] (``idle``)
 
 
 class GroundTables(NamedTuple):
@@ -99,6 +109,9 @@ class GroundTables(NamedTuple):
     tire_K: np.ndarray  #: tire table K [1/rad]
     rudder_schedule_q: np.ndarray  #: rudder-limit schedule, dynamic pressure [Pa] (empty: constant limit)
     rudder_schedule_limit: np.ndarray  #: rudder-limit schedule, limit [rad]
+    thrust_scale: np.ndarray  #: factor on each engine's available thrust (engine's x the point's) [-]
+    spool_time: np.ndarray  #: spool-down table, time since the cut [s] (empty: the time constant)
+    spool_fraction: np.ndarray  #: spool-down table, remaining fraction of the transient [-]
 
 
 _FLOATS = frozenset(name for name, kind in get_type_hints(GroundParameters).items() if kind is float)
@@ -114,6 +127,8 @@ class GroundModel:
     failed_engine: str | None  #: None: all engines running
     atmosphere: Atmosphere
     t_pd: float  #: pilot reaction delay [s]
+    #: rudder pedal force relation (``aircraft.controls.pedal_force``), for the results; None: not given
+    pedal_force: Any = None
 
     def with_failed(self, engine: str | None, index: int | None) -> "GroundModel":
         """The same model with another failed engine (``None``: all engines running)."""
@@ -121,7 +136,12 @@ class GroundModel:
             failed_engine=NO_ENGINE if index is None else index,
             rudder_sign=0.0 if index is None else float(np.sign(self.tables.engine_lateral[index])),
         )
-        return GroundModel(params, self.tables, self.engine_names, engine, self.atmosphere, self.t_pd)
+        return GroundModel(params, self.tables, self.engine_names, engine, self.atmosphere, self.t_pd, self.pedal_force)
+
+
+def _first(*values):
+    """The first value that is not None (a point's override, then the aircraft's)."""
+    return next(v for v in values if v is not None)
 
 
 def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine: str | None) -> GroundModel:
@@ -139,6 +159,10 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
     missing = aircraft.missing_for("vmcg")
     if missing:
         raise ValueError(f"aircraft {aircraft.name!r} lacks data for V_MCG: {', '.join(missing)}")
+    problems = technique_problems(aircraft, conditions)
+    if problems:
+        raise ValueError("; ".join(f"{key}: {message}" for key, message in problems))
+    pilot = technique(aircraft, conditions)
     g, gear, aero, prop, ctl = aircraft.geometry, aircraft.gear, aircraft.aerodynamics, aircraft.propulsion, aircraft.controls
     ga = aero.ground_run
     atm = isa(conditions.altitude, conditions.delta_isa)
@@ -183,9 +207,10 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         speed_lapse=prop.speed_lapse,
         speed_lapse_2=prop.speed_lapse_2,
         thrust_angle=prop.installation_angle,
-        spool_down_time_constant=prop.spool_down_time_constant,
+        spool_down_time_constant=_first(conditions.spool_down_time_constant, prop.spool_down_time_constant,
+                                        0.0),  # 0: unused, the table applies
         windmill_drag_coefficient=prop.windmill_coefficient(g.wing_area),
-        rudder_time_constant=ctl.rudder_time_constant,
+        rudder_time_constant=_first(conditions.rudder_time_constant, ctl.rudder_time_constant),
         aileron_time_constant=ctl.aileron_time_constant,
         elevator_time_constant=ctl.elevator_time_constant,
         rudder_limit=ctl.rudder_limit,
@@ -200,6 +225,15 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         failed_engine=NO_ENGINE,
         rudder_trim=0.0,
         rotation_speed_tas=cas_to_tas(v_r, atm),
+        t_pd=conditions.t_pd,
+        rudder_input=RUDDER_INPUTS.index(pilot.rudder_input),
+        rudder_rate=pilot.rudder_rate if pilot.rudder_input == "ramp" else 0.0,
+        elevator_law=ELEVATOR_LAWS.index(pilot.elevator_law),
+        elevator_fixed=0.0,
+        aileron_law=AILERON_LAWS.index(pilot.aileron_law),
+        engine_failure=ENGINE_FAILURES.index(conditions.engine_failure),
+        # idle thrust ~ density ratio, constant with airspeed (aircraft.Propulsion.idle_thrust)
+        idle_thrust=(prop.idle_thrust or 0.0) * atm.density_ratio,
     )
     # Plain floats throughout (an int or numpy scalar would be a new type to numba: a recompile).
     params = GroundParameters(**{k: float(v) if k in _FLOATS else v for k, v in values.items()})
@@ -207,11 +241,15 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         engine_lateral=np.array([e.lateral for e in aircraft.engines], dtype=float),
         engine_thrust_height=np.array([e.height - g.cg_height for e in aircraft.engines], dtype=float),
         tire_slip=np.asarray(gear.tire.slip, dtype=float),
-        tire_K=np.asarray(gear.tire.K, dtype=float),
+        # the runway's friction factor scales the side-force curve (docs/method.md, runway state)
+        tire_K=np.asarray(gear.tire.K, dtype=float) * conditions.runway_friction_factor,
         rudder_schedule_q=np.asarray(schedule.dynamic_pressure if schedule else [], dtype=float),
         rudder_schedule_limit=np.asarray(schedule.limit if schedule else [], dtype=float),
+        thrust_scale=np.array([e.thrust_scale * conditions.thrust_scale for e in aircraft.engines], dtype=float),
+        spool_time=np.asarray(prop.spool_down.time if prop.spool_down else [], dtype=float),
+        spool_fraction=np.asarray(prop.spool_down.thrust_fraction if prop.spool_down else [], dtype=float),
     )
     model = GroundModel(params=params, tables=tables, engine_names=tuple(e.name for e in aircraft.engines),
-                        failed_engine=None, atmosphere=atm, t_pd=conditions.t_pd)
+                        failed_engine=None, atmosphere=atm, t_pd=conditions.t_pd, pedal_force=ctl.pedal_force)
     index = None if failed_engine is None else engine_index(aircraft.engines, failed_engine)
     return model.with_failed(failed_engine, index)

@@ -28,6 +28,7 @@ from ..conditions import GroundConditions
 from ..critical_engine import NO_MOMENT_REASON, engines_to_evaluate, gives_asymmetric_moment, most_adverse
 from ..results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, build_model
+from .peaks import run_peaks
 from .simulate import DT, run_model
 
 if TYPE_CHECKING:
@@ -173,7 +174,8 @@ def search_model(
         model, lowest_pass.summary.V_ef, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
         keep_history=True)
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
-                      best, window, tuple(runs), governing, reason=reason, tolerance=tolerance)
+                      best, window, tuple(runs), governing, reason=reason, tolerance=tolerance,
+                      peaks=run_peaks(model, governing.history))
 
 
 def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:

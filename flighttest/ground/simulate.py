@@ -49,6 +49,7 @@ from ..results import EngineFailureRun, RunSummary, TimeHistory
 from .integrate import ENDED_BY, FAULTS, integrate, steady_elevator
 from .model import N_STATE, Output, State, derivatives, n_outputs
 from .parameters import NO_ENGINE, GroundModel, GroundParameters, GroundTables, build_model
+from .pilot import FIXED, HOLD_NOSE_LOAD
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -118,6 +119,8 @@ def run_model(
     psi0 = 0.0
     if params.wind_y != 0.0:
         params, psi0 = _crosswind_trim(params, model.tables, V_k0)
+    if params.elevator_law == FIXED:
+        params = params._replace(elevator_fixed=_pre_cut_elevator(params, model.tables, V_k0, psi0))
     # rows: the steps, those before t_pd, and steps cut at a low path speed (below ~2 m/s at dt 0.04 s)
     n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 1000 if keep_history else 0
     hist_t = np.zeros(n_max)
@@ -148,6 +151,14 @@ def run_model(
     return EngineFailureRun(summary, history)
 
 
+def _pre_cut_elevator(params: GroundParameters, tables: GroundTables, V_k0: float, psi0: float) -> float:
+    """The elevator [rad] held before the cut: the ``hold_nose_load`` deflection in the steady run at the cut."""
+    state = np.zeros(N_STATE)
+    state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, psi0, params.rudder_trim
+    held = params._replace(elevator_law=HOLD_NOSE_LOAD)
+    return float(steady_elevator(state, held, tables, np.zeros(N_STATE), np.zeros(n_outputs(tables.engine_lateral.shape[0]))))
+
+
 def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float) -> tuple[GroundParameters, float]:
     """Rudder and heading that hold the all-engines run straight on the centerline in a crosswind.
 
@@ -164,7 +175,9 @@ def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float)
     d_state, outputs = np.zeros(N_STATE), np.zeros(n_outputs(tables.engine_lateral.shape[0]))
 
     def residual(z):
-        trimmed = params._replace(failed_engine=NO_ENGINE, rudder_trim=z[0])
+        # before the cut a fixed elevator is the nose-load one it was set to (:func:`_pre_cut_elevator`)
+        trimmed = params._replace(failed_engine=NO_ENGINE, rudder_trim=z[0],
+                                  elevator_law=HOLD_NOSE_LOAD if params.elevator_law == FIXED else params.elevator_law)
         state = np.zeros(N_STATE)
         state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, z[1], z[0]
         state[State.DELTA_E] = steady_elevator(state, trimmed, tables, d_state, outputs)

@@ -38,9 +38,9 @@ def test_hand_geometry_of_the_example_airplane(aircraft):
 @pytest.mark.parametrize("engine, sign", [("right_outboard", 1.0), ("left_outboard", -1.0)])
 def test_rudder_is_trim_before_the_reaction_then_full_away_from_the_failed_engine(aircraft, engine, sign):
     p = params_for(aircraft, engine)
-    assert rudder_command(False, 2000.0, p, NO_SCHEDULE, NO_SCHEDULE) == 0.0  # no crosswind: no trim
+    assert rudder_command(False, 0.5, 2000.0, p, NO_SCHEDULE, NO_SCHEDULE) == 0.0  # no crosswind: no trim
     # right engine failed: the nose swings right, the pilot yaws left with trailing edge left (+)
-    assert rudder_command(True, 2000.0, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(sign * math.radians(25.0))
+    assert rudder_command(True, 2.0, 2000.0, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(sign * math.radians(25.0))
 
 
 def test_full_rudder_follows_the_pedal_force_schedule_below_the_limit(aircraft):
@@ -67,4 +67,4 @@ def test_elevator_holds_the_nose_wheel_load_from_the_pitch_balance(aircraft):
     # delta_e = (485050 - 1e5) / (-2e6) = -0.192525 rad
     assert elevator_command(5e5, 1e5, -2e6, p) == pytest.approx(-0.192525, abs=1e-12)
     assert elevator_command(5e5, 1e5, -2e5, p) == pytest.approx(-math.radians(20.0))  # -1.9 rad: at the limit
-    assert elevator_command(5e5, 1e5, 0.0, p) == 0.0  # no elevator power: neutral
+    assert elevator_command(5e5, 1e5, 0.0, p) == 0.0  # no elevator power (zero airspeed): neutral

@@ -1,0 +1,86 @@
+"""The test technique of a V_MCG point: the pilot's laws and how the engine is failed.
+
+The names are the words of the aircraft file's ``pilot:`` section and of the campaign keys; the
+compiled ground model reads each law as its index in these tuples
+(:class:`flighttest.ground.parameters.GroundParameters`), so that no coefficient value selects a
+law. :func:`technique_problems` is the one check that a point's chosen laws are possible with the
+aircraft's data (used by the campaign resolution and by ``build_model``).
+
+- ``rudder_input``: ``step`` (full rudder commanded at t_pd, HUANG 2011 eq. 21) or ``ramp`` (the
+  command moves from its pre-failure value toward full rudder at ``rudder_rate`` from t_pd);
+  both through the rudder actuator lag.
+- ``elevator_law``: ``hold_nose_load`` (the deflection that holds ``takeoff.nose_wheel_load``),
+  ``fixed`` (held at its pre-failure value) or ``forward_stick`` (eq. 23 as printed: neutral while
+  the nose-wheel load stays above its minimum, then forward stick): see :mod:`flighttest.ground.pilot`.
+- ``aileron_law``: ``wings_level`` (eq. 22) or ``neutral``.
+- ``engine_failure``: ``fuel_cut`` (thrust decays to windmilling drag, eq. 25) or ``idle``
+  (throttle chop: thrust decays to ``propulsion.idle_thrust``).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, NamedTuple
+
+if TYPE_CHECKING:
+    from .aircraft import Aircraft
+    from .conditions import GroundConditions
+
+__all__ = ["RUDDER_INPUTS", "ELEVATOR_LAWS", "AILERON_LAWS", "ENGINE_FAILURES", "Technique", "technique",
+           "technique_problems"]
+
+RUDDER_INPUTS = ("step", "ramp")
+ELEVATOR_LAWS = ("hold_nose_load", "fixed", "forward_stick")
+AILERON_LAWS = ("wings_level", "neutral")
+ENGINE_FAILURES = ("fuel_cut", "idle")
+
+
+class Technique(NamedTuple):
+    """The pilot laws of a point, resolved."""
+
+    rudder_input: str  #: a word of :data:`RUDDER_INPUTS`
+    rudder_rate: float | None  #: rate of the ramp [rad/s]; None: not given
+    elevator_law: str  #: a word of :data:`ELEVATOR_LAWS`
+    aileron_law: str  #: a word of :data:`AILERON_LAWS`
+
+
+def technique(aircraft: Aircraft, conditions: GroundConditions) -> Technique:
+    """The pilot laws of a point: the point's own, else the aircraft file's ``pilot:``, else today's."""
+    pilot = aircraft.pilot
+    return Technique(
+        conditions.rudder_input or (pilot.rudder_input if pilot else "step"),
+        conditions.rudder_rate if conditions.rudder_rate is not None else (pilot.rudder_rate if pilot else None),
+        conditions.elevator_law or (pilot.elevator_law if pilot else "hold_nose_load"),
+        conditions.aileron_law or (pilot.aileron_law if pilot else "wings_level"),
+    )
+
+
+def technique_problems(aircraft: Aircraft, conditions: GroundConditions) -> list[tuple[str, str]]:
+    """Why the point's technique is impossible with this aircraft: (campaign key, message) pairs, empty if none."""
+    t = technique(aircraft, conditions)
+    problems = []
+    for key, value, allowed in (("rudder_input", t.rudder_input, RUDDER_INPUTS),
+                                ("elevator_law", t.elevator_law, ELEVATOR_LAWS),
+                                ("aileron_law", t.aileron_law, AILERON_LAWS),
+                                ("engine_failure", conditions.engine_failure, ENGINE_FAILURES)):
+        if value not in allowed:
+            problems.append((key, f"expected one of {', '.join(allowed)}, found {value!r}"))
+    if problems:
+        return problems
+    ga = aircraft.aerodynamics.ground_run
+    if t.rudder_input == "ramp" and not (t.rudder_rate or 0.0) > 0.0:
+        problems.append(("rudder_rate", "rudder_input ramp needs a positive rudder_rate (the campaign's or the "
+                                        "aircraft file's pilot.rudder_rate), such as '60 deg/s'"))
+    if ga is not None and t.elevator_law in ("hold_nose_load", "forward_stick") and ga.C_m_de == 0.0:
+        problems.append(("elevator_law", f"elevator_law {t.elevator_law} moves the elevator to set the nose-wheel "
+                                         "load, but aerodynamics.ground_run.C_m_de is 0 (the elevator has no "
+                                         "effect): use elevator_law fixed, or give C_m_de"))
+    if ga is not None and t.aileron_law == "wings_level" and ga.C_l_da == 0.0:
+        problems.append(("aileron_law", "aileron_law wings_level needs aerodynamics.ground_run.C_l_da, which is 0: "
+                                        "use aileron_law neutral, or give C_l_da"))
+    prop = aircraft.propulsion
+    if conditions.engine_failure == "idle" and prop.idle_thrust is None:
+        problems.append(("engine_failure", "engine_failure idle needs propulsion.idle_thrust in the aircraft file"))
+    if conditions.spool_down_time_constant is not None and prop.spool_down is not None:
+        problems.append(("spool_down_time_constant", "the aircraft file gives the spool-down as a table "
+                                                     "(propulsion.spool_down): a time constant cannot override it"))
+    return problems
