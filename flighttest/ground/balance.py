@@ -31,7 +31,7 @@ from ..critical_engine import engines_to_evaluate, most_adverse
 from ..results import BalanceResult
 from .forces import forces_and_moments, thrust_loads
 from .parameters import GroundModel, GroundParameters, build_model
-from .pilot import FIXED, HOLD_NOSE_LOAD, aileron_command, elevator_command, full_rudder
+from .pilot import FIXED, HOLD_NOSE_LOAD, NEUTRAL_AILERON, aileron_command, elevator_command, full_rudder
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -48,7 +48,10 @@ _SPOOLED_DOWN = math.inf
 
 
 def _solve_beta_aileron(params: GroundParameters, delta_r: float, L_T: float, qSb: float):
-    """beta, aileron [rad] from the body-axis side force and the rolling moment (linear 2x2)."""
+    """beta, aileron [rad] from the body-axis side force and the rolling moment (linear 2x2); with the
+    ``neutral`` aileron law, beta from the side force alone and no aileron."""
+    if params.aileron_law == NEUTRAL_AILERON:
+        return -(params.C_Y_dr * delta_r) / params.C_Y_beta, 0.0
     a = np.array([[params.C_Y_beta, params.C_Y_da], [params.C_l_beta, params.C_l_da]])
     rhs = np.array([-params.C_Y_dr * delta_r, -params.C_l_dr * delta_r - L_T / qSb])
     return np.linalg.solve(a, rhs)
