@@ -45,6 +45,26 @@ def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dic
     }
 
 
+#: The test-technique conditions the method text describes, and the value of a record written before each
+#: existed (today's law).
+_TECHNIQUE = {"rudder_input": "step", "elevator_law": "hold_nose_load", "aileron_law": "wings_level",
+              "engine_failure": "fuel_cut"}
+
+
+def _technique(vmcg_records: list[dict]) -> dict:
+    """The laws the V_MCG points used: for each law, its values with their number of points (most used
+    first), and the ramp rates [deg/s]; the method text says which law each point used when they differ."""
+    laws = {}
+    for key, old in _TECHNIQUE.items():
+        counts = Counter(r["conditions"].get(key) or old for r in vmcg_records)
+        laws[key] = [{"value": v, "n_points": n} for v, n in counts.most_common()]
+    rates = sorted({r["conditions"]["rudder_rate_deg_s"] for r in vmcg_records
+                    if r["conditions"].get("rudder_input") == "ramp" and r["conditions"].get("rudder_rate_deg_s")})
+    factors = sorted({r["conditions"].get("runway_friction_factor") or 1.0 for r in vmcg_records})
+    return {**laws, "rudder_rates_deg_s": rates, "runway_friction_factors": factors,
+            "n_points": len(vmcg_records)}
+
+
 def _failed(records: list[dict]) -> list[dict]:
     """Every point that is not ok, with the reason."""
     return [{"point_id": r["point_id"], "kind": r["kind"], "status": r["status"], "label": r.get("label") or "",
@@ -63,7 +83,7 @@ def build_context(out_dir: str | Path) -> dict:
     Returns
     -------
     dict
-        Keys: ``title``, ``aircraft``, ``cover``, ``criteria``, ``conditions``, ``table1``,
+        Keys: ``title``, ``aircraft``, ``cover``, ``criteria``, ``technique``, ``conditions``, ``table1``,
         ``details``, ``details_left_out``, ``matrix``, ``vmca``, ``failed``, ``manifest``. Speeds in
         knots are calibrated airspeeds (KCAS) unless a key says ``ktas``.
 
@@ -102,6 +122,7 @@ def build_context(out_dir: str | Path) -> dict:
             "run_dir": str(out.resolve()),
         },
         "criteria": _criteria(vmcg_records, vmca_records, governing),
+        "technique": _technique(vmcg_records),
         "conditions": {
             "vmcg": conditions_section(vmcg_records, vmcg_columns, vmcg_constant),
             "vmca": conditions_section(vmca_records, vmca_columns, vmca_constant),
