@@ -5,8 +5,9 @@ compiled with numba. The rudder, aileron and elevator are not RK4 states: over e
 the exact solution of their first-order lags with the pilot's command held at its value at the
 start of the step, delta = c + (delta_0 - c) exp(-tau / T). That is stable for every time constant
 T > 0 and tends to the step input as T -> 0 (an RK4 stage on a lag diverges for T below about
-dt / 2.8, 7 ms at the default step). The engine spool-down (eq. 25) is the closed form in t, exact
-for any T_p. At a very low path speed the tires make the track angle a fast mode (rate up to
+dt / 2.8, 7 ms at the default step); a ramp rudder command is solved exactly for the ramp
+(:func:`_lag_ramp`). The engine spool-down (eq. 25) is the closed form in t, exact for any T_p
+(or the table, interpolated). At a very low path speed the tires make the track angle a fast mode (rate up to
 K(0) g / V_k); the step is cut there to keep RK4 stable (:data:`TIRE_MODE_STEP`; below about
 2 m/s at the default step). The step grid is broken at the pilot's reaction t_pd so that no step straddles the
 rudder and aileron command step (an RK step across it makes an O(dt) error). The path-parallel

@@ -13,9 +13,11 @@ Recovery is *completed* at the first instant at which all of these hold:
 
 1. the path has been parallel to the centerline at least once since the cut;
 2. the failed engine's thrust has settled: what is left of its spool-down transient
-   (T_i0 + D_wm) exp(-t / T_p) of eq. 25 is within ``integrate.SETTLED`` (5 %) of its initial amount,
-   i.e. t >= T_p ln(1 / SETTLED) = 3.0 T_p; and the rudder and aileron have travelled to within
-   5 % of their commands, t >= t_pd + 3.0 max(T_r, T_a);
+   (T_i0 - T_end) f(t) (eq. 25 generalised, :func:`flighttest.ground.forces.engine_thrust`) is within
+   ``integrate.SETTLED`` (5 %) of its initial amount, i.e. t >= T_p ln(1 / SETTLED) = 3.0 T_p, or
+   where the spool-down table falls to 5 %; and the rudder and aileron have travelled to within
+   5 % of their commands, t >= t_pd + t_ramp + 3.0 max(T_r, T_a), t_ramp the time a ramp rudder
+   command takes from its pre-failure value to the rudder limit (0 for a step);
 3. neither the path, the yaw rate nor the yaw acceleration points toward the failed engine
    (side * chi <= 0, side * r <= 0, side * dr/dt <= 0, side = +1 for an engine right of the CG).
 

@@ -133,6 +133,6 @@ def test_run_through_the_cli(tmp_path, capsys):
     assert base["v1_mcg_kt"] > base["vmcg_kt"] and base["peak_rudder_deg"] == pytest.approx(30.0, abs=0.1)
     assert 200 < base["peak_pedal_force_N"] < 400 and base["min_nose_wheel_load_N"] > 0
     html = (out / "report.html").read_text()
-    assert "throttle chop to idle" in html and "fuel cut" in html
+    assert "Throttle chop to idle" in html and "Fuel cut" in html
     record = json.loads(next((out / "points").glob("*.json")).read_text())
     assert record["vmcg"]["peaks"]["V1_mcg"] > 0
