@@ -23,7 +23,7 @@ PACKAGE = Path(__file__).resolve().parent
 #: them) and files. The aircraft data and the resolved conditions are hashed separately.
 PHYSICS_SOURCES: tuple[str, ...] = (
     "ground", "air", "critical_engine.py", "atmosphere.py", "conditions.py", "constants.py", "evaluate.py",
-    "results.py", "aircraft.py", "units.py", "campaign/resolution.py", "technique.py",
+    "results.py", "aircraft.py", "units.py", "campaign/resolution.py", "technique.py", "aircraft_technique.py",
 )
 
 

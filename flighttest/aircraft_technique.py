@@ -1,0 +1,80 @@
+"""Parts of the aircraft file for the V_MCG test technique (issue 12): the pilot's laws, the failed
+engine's spool-down table and the rudder pedal force. Documented as the rest of the format
+(:mod:`flighttest.aircraft`, units and signs there); ``docs/method.md`` says how each is used.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from .quantities import quantity
+from .technique import AILERON_LAWS, ELEVATOR_LAWS, RUDDER_INPUTS
+
+__all__ = ["SpoolDown", "PedalForce", "Pilot"]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)  # as flighttest.aircraft's
+
+
+class SpoolDown(_Model):
+    """The failed engine's thrust transient against time since the cut (generalises HUANG 2011 eq. 25).
+
+    ``thrust_fraction`` is the fraction of the transient still remaining,
+    (T(t) - T_end) / (T_i0 - T_end), with T_i0 the engine's available thrust and T_end its end state
+    (windmilling drag for a fuel cut, idle thrust for a throttle chop), both at the current airspeed and
+    density: 1 at the cut, falling to 0, interpolated linearly and held at 0 after the table.
+    ``thrust_fraction = exp(-t / T_p)`` is the time-constant law.
+    """
+
+    time: list[quantity("time", ge=0)]  #: time since the cut, ascending from 0 [s]
+    thrust_fraction: list[Annotated[float, Field(ge=0, le=1)]]  #: remaining fraction at each time [-]
+
+    @model_validator(mode="after")
+    def _check(self):
+        if len(self.time) != len(self.thrust_fraction) or len(self.time) < 2:
+            raise ValueError("time and thrust_fraction need the same length, at least two")
+        if self.time[0] != 0.0 or np.any(np.diff(self.time) <= 0):
+            raise ValueError("time must start at 0 s and be strictly increasing")
+        if self.thrust_fraction[0] != 1.0 or self.thrust_fraction[-1] != 0.0:
+            raise ValueError("thrust_fraction must start at 1 (the cut) and end at 0 (settled)")
+        if np.any(np.diff(self.thrust_fraction) > 0):
+            raise ValueError("thrust_fraction must not increase (the transient only decays)")
+        return self
+
+
+class PedalForce(_Model):
+    """Rudder pedal force, hinge-moment like: F_p = gradient |delta_r| q / dynamic_pressure.
+
+    The force of an unboosted rudder follows its hinge moment, ~ q delta_r; a boosted rudder's feel
+    system is often scheduled the same way. 25.149(e) limits it to 667 N (150 lbf).
+    """
+
+    gradient: quantity("force_per_angle", gt=0)  #: pedal force per rudder at ``dynamic_pressure`` [N/rad]
+    dynamic_pressure: quantity("pressure", gt=0)  #: dynamic pressure at which ``gradient`` holds [Pa]
+
+    def force(self, q, delta_r):
+        """Pedal force [N] at dynamic pressure ``q`` [Pa] and rudder ``delta_r`` [rad] (floats or arrays)."""
+        return self.gradient * np.abs(delta_r) * np.asarray(q) / self.dynamic_pressure
+
+
+class Pilot(_Model):
+    """The pilot technique of the V_MCG test (HUANG 2011 eqs 21-23); a campaign point may override each.
+
+    Absent: full rudder as a step at t_pd, the elevator holding ``takeoff.nose_wheel_load``, the
+    aileron keeping the wings level (:mod:`flighttest.technique`, :mod:`flighttest.ground.pilot`).
+    """
+
+    rudder_input: Literal[RUDDER_INPUTS] = "step"  #: ``step`` or ``ramp`` (at ``rudder_rate``)
+    rudder_rate: quantity("angular_rate", gt=0) | None = None  #: rate of the ramp command [rad/s]
+    elevator_law: Literal[ELEVATOR_LAWS] = "hold_nose_load"  #: ``hold_nose_load``, ``fixed`` or ``forward_stick``
+    aileron_law: Literal[AILERON_LAWS] = "wings_level"  #: ``wings_level`` or ``neutral``
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.rudder_input == "ramp" and self.rudder_rate is None:
+            raise ValueError("rudder_input ramp needs rudder_rate, such as '60 deg/s'")
+        return self
