@@ -29,9 +29,11 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, PrivateAttr, Tag, model_validator
 
-from .aircraft_tables import FlatRating, RotationSchedule, ThrustTable
+from .aircraft_propulsion import Engine, Propulsion
+from .aircraft_tables import RotationSchedule
 from .configurations import Configuration, Name, build_configurations
 from .quantities import quantity
+from .aircraft_technique import PedalForce, Pilot, SpoolDown
 from .yamlfile import load_yaml, validate
 
 __all__ = [
@@ -41,7 +43,10 @@ __all__ = [
     "Controls",
     "Engine",
     "GroundRunAerodynamics",
+    "PedalForce",
+    "Pilot",
     "Propulsion",
+    "SpoolDown",
     "TireCurve",
     "load_aircraft",
 ]
@@ -55,12 +60,8 @@ PositiveLength = quantity("length", gt=0)
 Area = quantity("area", gt=0)
 Speed = quantity("speed", gt=0)
 Time = quantity("time", gt=0)
-Force = quantity("force", gt=0)
-Angle = quantity("angle")
 PositiveAngle = quantity("angle", gt=0)
 PerAngle = quantity("per_angle")
-PerSpeed = quantity("per_speed")
-PerSpeedSquared = quantity("per_speed_squared")
 Inertia = quantity("inertia", gt=0)
 Pressure = quantity("pressure", ge=0)
 Fraction = quantity("ratio", ge=0, le=1)
@@ -144,75 +145,6 @@ class Gear(_Model):
         return self
 
 
-class Propulsion(_Model):
-    """Engine data common to all engines.
-
-    Available thrust of one engine (maximum takeoff), V true airspeed [m/s], one of three laws
-    (:mod:`flighttest.thrust`, ``docs/thrust.md``): the polynomial
-    T = static_thrust * sigma**density_exponent * (1 + speed_lapse*V + speed_lapse_2*V^2),
-    sigma = rho/rho_0 (default); with ``flat_rating`` sigma**n becomes delta * f (pressure ratio,
-    flat-rating factor); or ``thrust_table`` (Mach x pressure altitude x OAT) instead.
-    A failed engine decays to -windmill drag with the first-order lag of HUANG 2011 eq. 25.
-    """
-
-    #: sea-level static thrust of one engine [N] (at or below the flat-rating OAT with ``flat_rating``)
-    static_thrust: Force | None = None
-    speed_lapse: PerSpeed = 0.0  #: linear thrust lapse with airspeed [s/m]
-    speed_lapse_2: PerSpeedSquared = 0.0  #: quadratic thrust lapse with airspeed [s^2/m^2]
-    density_exponent: Annotated[float, Field(ge=0, le=2)] = 1.0  #: thrust ~ sigma**n [-]
-    installation_angle: Angle = 0.0  #: thrust line nose-up angle phi_T [rad] (eq. 7)
-    spool_down_time_constant: Time  #: T_p of eq. 25 [s]
-    #: windmilling (or feathering) drag of a failed engine as a coefficient on wing area [-];
-    #: give this or ``inlet_diameter``
-    windmill_drag_coefficient: Annotated[float, Field(ge=0)] | None = None
-    #: engine inlet diameter d_i [m]; C_D,eng = 0.1934 d_i^2 / S (Torenbeek G-8, VMCAv1 line 40)
-    inlet_diameter: PositiveLength | None = None
-    # -- thrust laws (flighttest.thrust; docs/thrust.md) --
-    #: thrust per engine against Mach x pressure altitude x OAT, instead of static_thrust and the lapses
-    thrust_table: ThrustTable | None = None
-    #: flat rating of the polynomial law: flat-rating OAT against pressure altitude, lapse above it
-    flat_rating: FlatRating | None = None
-
-    @model_validator(mode="after")
-    def _one_drag(self):
-        if (self.windmill_drag_coefficient is None) == (self.inlet_diameter is None):
-            raise ValueError("give exactly one of windmill_drag_coefficient and inlet_diameter")
-        return self
-
-    @model_validator(mode="after")
-    def _one_thrust_law(self):
-        given = self.model_fields_set
-        if self.thrust_table is not None:
-            clash = sorted(given & {"static_thrust", "speed_lapse", "speed_lapse_2", "density_exponent", "flat_rating"})
-            if clash:
-                raise ValueError(f"thrust_table replaces {', '.join(clash)}: give the table or the polynomial law")
-        elif self.static_thrust is None:
-            raise ValueError("give static_thrust (polynomial law) or thrust_table")
-        if self.flat_rating is not None and "density_exponent" in given:
-            raise ValueError("flat_rating scales thrust with the pressure ratio: density_exponent does not apply")
-        return self
-
-    def windmill_coefficient(self, wing_area: float) -> float:
-        """C_D of one failed engine on wing area [-]."""
-        if self.windmill_drag_coefficient is not None:
-            return self.windmill_drag_coefficient
-        return 0.1934 * self.inlet_diameter**2 / wing_area
-
-    def available_thrust(self, V, sigma):
-        """Maximum thrust of one engine [N] at true airspeed ``V`` [m/s] and density ratio ``sigma``."""
-        lapse = 1.0 + self.speed_lapse * V + self.speed_lapse_2 * V * V
-        return self.static_thrust * sigma**self.density_exponent * np.maximum(lapse, 0.0)
-
-
-class Engine(_Model):
-    """Position of one engine."""
-
-    name: Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")]  #: e.g. ``right_outboard``
-    lateral: Length  #: lateral position of the thrust line, right positive [m]
-    station: Length | None = None  #: station of the thrust point [m] (V_MCG only)
-    height: PositiveLength | None = None  #: height of the thrust line above the ground [m] (V_MCG only)
-
-
 class GroundRunAerodynamics(_Model):
     """Aerodynamics of the takeoff-run configuration (gear down, takeoff flaps, in ground effect).
 
@@ -284,6 +216,7 @@ class Controls(_Model):
     aileron_time_constant: Time = 0.1  #: [s]
     elevator_limit: PositiveAngle  #: elevator travel either way [rad]
     elevator_time_constant: Time = 0.1  #: [s]
+    pedal_force: PedalForce | None = None  #: rudder pedal force relation (a V_MCG result: the peak pedal force)
 
     def rudder_limit_at(self, q):
         """Usable rudder [rad] at dynamic pressure ``q`` [Pa] (float or array): the lesser of the
@@ -327,6 +260,7 @@ class Aircraft(_Model):
     aerodynamics: Aerodynamics
     controls: Controls
     takeoff: Takeoff | None = None
+    pilot: Pilot | None = None  #: pilot technique of V_MCG points (absent: today's laws)
     # -- takeoff configurations (25.149(e): V_MCG in each); docs/configurations.md --
     #: the name of the base file's own data as a configuration (a point without ``configuration``)
     base_configuration: Name = "base"
