@@ -151,6 +151,8 @@ COLUMNS: tuple[Column, ...] = (
     Column("deviation_limit_m", "Deviation limit", "m", "m", 2, kinds=("vmcg",),
            of_conditions=lambda c: c.deviation_limit),
     Column("deviation_at", "Deviation at", "", "", 0, "text", kinds=("vmcg",), of_conditions=lambda c: c.deviation_at),
+    Column("balance_method", "Balance method", "", "", 0, "text", kinds=("vmcg",),
+           of_conditions=lambda c: c.balance_method, id_default="aero_thrust"),
     Column("integration_step_s", "Integration step", "s", "s", 3, kinds=("vmcg",),
            of_conditions=lambda c: c.integration_step),
     # test technique, engine failure, runway (issue 12, flighttest.technique); None: the aircraft file's value

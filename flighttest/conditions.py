@@ -62,6 +62,9 @@ class GroundConditions:
     rudder_time_constant: float | None = None  #: T_r [s]; None: the aircraft file's
     #: factor on the tire side-force curve K(beta) [-]: 1 dry; below 1 a wet or contaminated runway
     runway_friction_factor: float = 1.0
+    #: the balance-method V_MCG beside the dynamic one: ``aero_thrust`` (in-air body axes), ``with_tires``
+    #: (ground run, body axes) or ``path_axis`` (ground run, normal to the path); :mod:`flighttest.ground.balance`
+    balance_method: str = "aero_thrust"
     #: takeoff configuration (:meth:`flighttest.aircraft.Aircraft.configured`); None: the base file's
     configuration: str | None = None
 

@@ -71,6 +71,7 @@ propulsion:
          ["61.9 kN", "55.9 kN", "50.7 kN", "46.2 kN", "42.4 kN"]]
   installation_angle: "2 deg"        # [estimated]
   spool_down_time_constant: "0.6 s"  # [estimated] fuel cut: most of the thrust gone within about half a second
+  idle_thrust: "3 kN"                # [estimated] net flight-idle thrust near 100 kt, about 2.5 % of takeoff (engine_failure: idle)
   inlet_diameter: "1.55 m"           # [published] CFM56-7B fan 61 in; windmilling drag by Torenbeek G-8
 
 engines:                             # [published] nacelle centreline 4.91 m from the plane of symmetry; [estimated] station, height
@@ -100,6 +101,15 @@ controls:
   aileron_time_constant: "0.1 s"     # [estimated]
   elevator_limit: "20 deg"           # [estimated]
   elevator_time_constant: "0.1 s"    # [estimated]
+  pedal_force:                       # [estimated] feel unit scheduled with dynamic pressure: 520 N at full rudder, 95 kt
+    gradient: "20 N/deg"
+    dynamic_pressure: "2.2 kPa"
+
+pilot:                               # the team's technique; a campaign point may change each law
+  rudder_input: step                 # full rudder after the reaction delay (HUANG eq. 21), through the actuator lag
+  rudder_rate: "60 deg/s"            # [estimated] used when a point asks for rudder_input: ramp
+  elevator_law: hold_nose_load       # nose wheel lightly loaded (HUANG eq. 23)
+  aileron_law: wings_level           # HUANG eq. 22
 
 takeoff:
   # [estimated] V_R (CAS) of the class with flaps 5, against weight and pressure altitude

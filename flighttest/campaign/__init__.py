@@ -39,6 +39,9 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
                     the point's weight and pressure altitude when it gives one)
 ``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
 ``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
+``balance_method``  the balance-equation V_MCG beside the dynamic one: ``aero_thrust``
+                    (in-air body-axis balance, default), ``with_tires`` (ground-run body-axis)
+                    or ``path_axis`` (ground-run, normal to the path)                   [vmcg]
 ``integration_step``  time step of the engine-failure runs, 1 ms to 0.05 s; default  [vmcg]
                     ``flighttest.conditions.INTEGRATION_STEP`` (0.04 s). Halve it to check
                     that V_MCG has converged

@@ -139,6 +139,7 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
         spool_down_time_constant=values.get("spool_down_time_constant"),
         rudder_time_constant=values.get("rudder_time_constant"),
         runway_friction_factor=values.get("runway_friction_factor", 1.0),
+        balance_method=values.get("balance_method", "aero_thrust"),
         **common,
     )
     for key, message in technique_problems(aircraft, conditions):

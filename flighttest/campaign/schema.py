@@ -71,6 +71,7 @@ CONDITION_SPECS: dict[str, Any] = {
     "configuration": Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")],  # a takeoff configuration of the aircraft
     "nose_wheel": _choice("fixed", "castoring"),
     "deviation_at": _choice("cg", "main_gear"),
+    "balance_method": _choice("aero_thrust", "with_tires", "path_axis"),
     # test technique, engine failure, runway (issue 12; flighttest.technique)
     "rudder_input": _choice(*RUDDER_INPUTS),
     "rudder_rate": QuantitySpec("angular_rate", gt=0.0, le=math.radians(1000.0),
@@ -93,7 +94,7 @@ CONDITION_KINDS: dict[str, frozenset[str]] = {
     **{k: frozenset({"vmcg", "vmca"}) for k in ("weight", "altitude", "temperature", "delta_isa", "failed_engine",
                                                "configuration")},
     **{k: frozenset({"vmcg"}) for k in ("cg", "t_pd", "wind_speed", "wind_from", "rolling_friction",
-                                         "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at",
+                                         "nose_wheel", "rotation_speed", "deviation_limit", "deviation_at", "balance_method",
                                          "integration_step", "rudder_input", "rudder_rate", "elevator_law",
                                          "aileron_law", "engine_failure", "thrust_scale", "spool_down_time_constant",
                                          "rudder_time_constant", "runway_friction_factor")},

@@ -9,13 +9,24 @@ straight run without wind (r = 0, path along the airflow) with the failed engine
 the same end state as the dynamic run, at the point's thrust scale. The pilot's aileron and elevator
 of ``with_tires`` follow the point's laws (:mod:`flighttest.ground.pilot`).
 
-``aero_thrust`` (the default, as ref. [4], an in-air method): aerodynamic and thrust forces only.
-The side-force balance is taken in body axes, where the thrust has no component, as in straight
-unaccelerated flight. Unknowns beta, aileron (linear) and V (thrust lapse makes it nonlinear).
+Three variants, named for what they balance (:data:`METHODS`, campaign key ``balance_method``):
 
-``with_tires``: the wheels' side forces and their yaw moment enter too (all wheels slip at
-beta_k, loads from the static balances of :func:`flighttest.ground.forces.gear_loads`). The tires
-carry much of the side force, so beta_k is far smaller than in ``aero_thrust``.
+``aero_thrust`` — the **in-air body-axis balance** (the default, as ref. [4]): aerodynamic and
+thrust forces only, the side force balanced along the body y axis, where the thrust has no
+component, as in straight unaccelerated flight. Unknowns beta, aileron (linear) and V (thrust
+lapse makes it nonlinear).
+
+``with_tires`` — the **ground-run body-axis balance**: the wheels' side forces and their yaw
+moment enter too (all wheels slip at beta_k, loads from the static balances of
+:func:`flighttest.ground.forces.gear_loads`), the side force still balanced along body y (the
+aerodynamic side force of eq. 2 and the tires', as ref. [4] writes it). The tires carry much of
+the side force, so beta_k is far smaller than in ``aero_thrust``.
+
+``path_axis`` — the **ground-run path-axis balance**: the same forces, balanced normal to the
+path, as a straight ground run requires (no turn: no force across the path): with the body forces
+F_x, F_y (eq. 1 before L_kb) and the path at beta_k from the body x axis,
+-F_x sin(beta_k) + F_y cos(beta_k) = 0. Thrust, rolling friction and the drag's body-y part now
+enter: the live engines' thrust T cos(phi_T) pushes across the path by -T cos(phi_T) sin(beta_k).
 """
 
 from __future__ import annotations
@@ -36,9 +47,14 @@ from .pilot import FIXED, HOLD_NOSE_LOAD, NEUTRAL_AILERON, aileron_command, elev
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
 
-__all__ = ["balance_vmcg", "balance_residual"]
+__all__ = ["balance_vmcg", "balance_residual", "METHODS", "METHOD_NAMES"]
 
-_METHODS = ("aero_thrust", "with_tires")
+#: The balance variants (module docstring).
+METHODS = ("aero_thrust", "with_tires", "path_axis")
+#: What each variant is, in words (the report's).
+METHOD_NAMES = {"aero_thrust": "in-air body-axis balance (aerodynamics and thrust)",
+                "with_tires": "ground-run body-axis balance (aerodynamics, thrust and tires)",
+                "path_axis": "ground-run path-axis balance (aerodynamics, thrust and tires, normal to the path)"}
 
 
 #: Time since the cut at which the balance takes the thrust [s]: the failed engine has spooled
@@ -86,14 +102,16 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
         L_T = thrust_loads(_SPOOLED_DOWN, V_a, q, params, tables, thrust)[1]
         beta, delta_a = _solve_beta_aileron(params, delta_r, L_T, qSb)
         return side * loads(beta, delta_a, 0.0, False).N, beta, delta_r
-    if method != "with_tires":
-        raise ValueError(f"unknown balance method {method!r}; use one of {_METHODS}")
+    if method not in METHODS:
+        raise ValueError(f"unknown balance method {method!r}; use one of {METHODS}")
 
     def forces(beta):
         # The pilot's aileron keeps the wings level, his elevator the nose wheel lightly loaded (eqs 22-23).
         off = loads(beta, 0.0, 0.0, False)
         delta_a = aileron_command(True, qSb, off.L_without_aileron, params)
         on = loads(beta, delta_a, elevator_command(off.wheel_load, off.M_0, off.M_de, params), True)
+        if method == "path_axis":  # every force, normal to the path at beta_k from body x
+            return -on.F_x * math.sin(beta) + on.F_y * math.cos(beta), on.N
         # ref. [4]'s side force, body axes: the aerodynamic side force (eq. 2) and the tires'
         return on.side_force + on.F_y_wheels, on.N
 
@@ -109,7 +127,7 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
 def balance_vmcg(
     aircraft: Aircraft,
     conditions: GroundConditions,
-    method: str = "aero_thrust",
+    method: str | None = None,
     *,
     V_max: float = 150.0,
 ) -> BalanceResult:
@@ -123,8 +141,9 @@ def balance_vmcg(
         Weight, CG and atmosphere (wind is not part of this static method); ``failed_engine`` as
         in :func:`flighttest.ground.find_vmcg` (``critical``: the higher V_MCG of the engines of
         :func:`flighttest.critical_engine.engines_to_evaluate`).
-    method : {"aero_thrust", "with_tires"}
-        Forces in the balance (see the module docstring).
+    method : {"aero_thrust", "with_tires", "path_axis"}
+        What is balanced, and along which axis (see the module docstring); ``conditions.balance_method``
+        when None.
     V_max : float
         Highest airspeed searched [m/s].
 
@@ -133,8 +152,9 @@ def balance_vmcg(
     BalanceResult
         V_mcg (CAS [m/s]) and beta_k [rad] at the balance, or ``no_solution`` with a reason.
     """
-    if method not in _METHODS:
-        raise ValueError(f"unknown balance method {method!r}; use one of {_METHODS}")
+    method = conditions.balance_method if method is None else method
+    if method not in METHODS:
+        raise ValueError(f"unknown balance method {method!r}; use one of {METHODS}")
     results = [_balance_one(build_model(aircraft, conditions, aircraft.engines[i].name), method, V_max)
                for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)]
     return most_adverse(results, lambda r: r.V_mcg)

@@ -16,6 +16,8 @@ __all__ = ["LIST_ALL_MAX", "describe", "condition_columns", "conditions_section"
            "point_conditions", "configuration", "result", "in_unit"]
 
 #: Largest campaign whose points are all listed in the conditions and comparison tables.
+#: Most conditions in one per-point table (more are split into further tables).
+TABLE_COLUMNS_MAX = 8
 LIST_ALL_MAX = 40
 #: Decimals of a condition the registry does not know.
 _UNKNOWN_DIGITS = 3
@@ -70,7 +72,13 @@ def conditions_section(records: list[dict], columns: list[dict], constant: list[
         levels.append({**c, "values": sorted(decoded, key=lambda v: (v is None, str(type(v)), v if v is not None else 0))})
     rows = [{"point_id": r["point_id"], "label": r.get("label") or "", "values": conditions_row(r, columns)}
             for r in records] if len(records) <= LIST_ALL_MAX else []
-    return {"n_points": len(records), "columns": columns, "constant": constant, "levels": levels, "rows": rows}
+    # the per-point table in parts of at most TABLE_COLUMNS_MAX conditions, each with the point and
+    # label: a page holds about that many columns
+    parts = [{"columns": columns[i:i + TABLE_COLUMNS_MAX],
+              "rows": [{**row, "values": row["values"][i:i + TABLE_COLUMNS_MAX]} for row in rows]}
+             for i in range(0, len(columns), TABLE_COLUMNS_MAX)] if rows else []
+    return {"n_points": len(records), "columns": columns, "constant": constant, "levels": levels, "rows": rows,
+            "parts": parts}
 
 
 def point_conditions(record: dict) -> list[dict]:

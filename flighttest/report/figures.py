@@ -331,7 +331,7 @@ def plot_vmcg_against(points: list[dict], factor: dict, ax=None):
     """
     ax = _axes(ax, figsize=(3.2, 2.4))
     key = factor["key"]
-    xs = sorted({p[key] for p in points})
+    xs = sorted({p[key] for p in points if p[key] is not None})
     lo, hi, bad = [], [], []
     for v in xs:
         speeds = [p["vmcg_kt"] for p in points if p[key] == v and p["vmcg_kt"] is not None]

@@ -36,8 +36,10 @@ def _configuration(record: dict) -> tuple:
 
 
 def _sort_key(values: list) -> list:
-    """Rows ordered by their condition values (numbers before text)."""
-    return [x if isinstance(x, (int, float)) else str(x) for x in values]
+    """Rows ordered by their condition values: numbers before empty values before text, in each
+    column (a column may hold a number in one row and nothing, or the aircraft's default, in another)."""
+    return [(0, x, "") if isinstance(x, (int, float)) else (1, 0.0, "") if x is None else (2, 0.0, str(x))
+            for x in values]
 
 
 def governing_points(records: list[dict]) -> dict[tuple, dict]:
@@ -259,7 +261,7 @@ def matrix(vmcg_records: list[dict], columns: list[dict], governing: dict) -> di
     col_factor = "t_pd_s" if "t_pd_s" in factors else factors[-1]
     row_factors = [k for k in ("weight_kg", "cg_mac_percent") if k in factors and k != col_factor]
     group_factors = [k for k in varying if k not in row_factors and k != col_factor]
-    col_values = sorted({p[col_factor] for p in points})
+    col_values = sorted({p[col_factor] for p in points}, key=lambda v: _sort_key([v]))
     pivots: dict[tuple, dict] = {}
     for r, p in zip(vmcg_records, points):
         gkey = tuple(display(k, r["conditions"].get(k)) for k in group_factors)
@@ -268,7 +270,7 @@ def matrix(vmcg_records: list[dict], columns: list[dict], governing: dict) -> di
         table.setdefault(rkey, {})[p[col_factor]] = {"vmcg_kt": p["vmcg_kt"], "status": p["status"],
                                                      "below_floor": p["below_floor"]}
     tables = []
-    for gkey in sorted(pivots, key=lambda k: [str(x) if isinstance(x, str) else x for x in k]):
+    for gkey in sorted(pivots, key=lambda k: _sort_key(list(k))):
         rows = [{"keys": list(rkey), "cells": [pivots[gkey][rkey].get(v) for v in col_values]}
                 for rkey in sorted(pivots[gkey])]
         tables.append({"group": [{**labels[k], "value": v} for k, v in zip(group_factors, gkey)], "rows": rows})
