@@ -2,8 +2,8 @@
 
 The aircraft files ``campaigns/aircraft/jsbsim-*.yaml`` are transcribed from the JSBSim models by
 ``tools/jsbsim_transcribe.py``; both simulations fly the same pilot technique (docs/validation.md).
-Agreement reached (V_MCG, flighttest - JSBSim): A320 -0.12 m/s at t_pd 0.5 s, -0.31 m/s at 1 s;
-737 -0.50 m/s at 0.5 s, -1.06 m/s at 1 s. The tolerances below are those figures with a margin
+Agreement reached (V_MCG, flighttest - JSBSim): A320 -0.12 m/s at t_pd 0.5 s, -0.25 m/s at 1 s;
+737 -0.44 m/s at 0.5 s, -0.94 m/s at 1 s. The tolerances below are those figures with a margin
 for the search's 0.1 m/s bracket: on the A320 a 1 m/s error in flighttest fails the test; on the
 737 it need not, so there the test also asserts the trend with t_pd and the d_max(V_EF) shape.
 The 787-8 cannot demonstrate control below V_R in either simulation (its model gives 3.6 deg of
@@ -37,11 +37,11 @@ def _aircraft(model):
 
 
 def _conditions(aircraft, t_pd):
-    # The peer's technique; with issue 12's pilot laws add rudder_input="step", elevator_law="fixed",
-    # aileron_law="wings_level", engine_failure="fuel_cut" (today's laws hold the nose-wheel load at
-    # the JSBSim share transcribed in takeoff.nose_wheel_load).
+    # The peer's technique, explicitly: full rudder as a step after t_pd, wings level, the elevator held
+    # at its pre-cut value (the one that gives JSBSim's nose-wheel share, takeoff.nose_wheel_load), fuel cut.
     return GroundConditions(mass=aircraft.mass.reference_mass, cg=aircraft.aerodynamics.reference_cg, t_pd=t_pd,
-                            failed_engine="right", deviation_limit=9.0)
+                            failed_engine="right", deviation_limit=9.0, rudder_input="step", elevator_law="fixed",
+                            aileron_law="wings_level", engine_failure="fuel_cut")
 
 
 def _setup(model, t_pd):
