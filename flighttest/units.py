@@ -99,6 +99,11 @@ def _dimensionality(dimension: str):
     return ureg.Quantity(1.0, unit).dimensionality if unit else ureg.Quantity(1.0).dimensionality
 
 
+#: "<number> <unit>", the form of nearly every value in a file: the unit is read (and checked) by pint
+#: once per unit and dimension, the number by ``float`` (as pint's own parser reads it).
+_NUMBER_UNIT = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\d\s.+-].*?)\s*$")
+
+
 @functools.lru_cache(maxsize=4096)
 def to_si(value: str | float | int, dimension: str) -> float:
     """Convert a quantity to an SI float.
@@ -132,6 +137,17 @@ def to_si(value: str | float | int, dimension: str) -> float:
         raise UnitError(f"expected {label} with units such as '{example}', found the bare number {value!r}")
     if not isinstance(value, str):
         raise UnitError(f"expected {label} such as '{example}', found {type(value).__name__} {value!r}")
+    match = _NUMBER_UNIT.fullmatch(value)
+    units = _checked_units(match.group(2), dimension) if match and _ambiguity(value) is None else None
+    if units is not None:  # the same float as the full parse, ~20x faster (100,000-point campaigns)
+        quantity = registry().Quantity(float(match.group(1)), units)
+        return _finite(float(_to_unit(quantity, dimension)), example, label)
+    return _parse(value, dimension, example, label)
+
+
+def _parse(value: str, dimension: str, example: str, label: str) -> float:
+    """:func:`to_si` of a string by pint's full parser, with every check."""
+    unit = DIMENSIONS[dimension][0]
     ureg = registry()
     text = value.strip().replace("^", "**")
     ambiguity = _ambiguity(text)
@@ -153,14 +169,35 @@ def to_si(value: str | float | int, dimension: str) -> float:
     if angle_power != _ANGLE_POWER.get(dimension, 0):
         raise UnitError(f"expected {label} such as '{example}', found {value!r} (angle units do not match)")
     try:
-        if dimension == "temperature_difference":
-            magnitude = quantity.to("delta_degC").magnitude
-        else:
-            magnitude = quantity.to(unit).magnitude if unit else quantity.to("").magnitude
+        magnitude = _to_unit(quantity, dimension)
     except Exception:  # pint: an offset temperature ("10 degC") where a difference is meant
         hint = " (a temperature difference is written '10 delta_degC' or '10 K')" if "temperature" in dimension else ""
         raise UnitError(f"expected {label} such as '{example}', found {value!r}{hint}") from None
     return _finite(float(magnitude), example, label)
+
+
+def _to_unit(quantity, dimension: str) -> float:
+    """The magnitude of a pint ``quantity`` in the SI unit of ``dimension``."""
+    return quantity.to(_si_units(dimension)).magnitude
+
+
+@functools.cache
+def _si_units(dimension: str):
+    """The pint units :func:`to_si` converts a quantity of ``dimension`` to (parsed once)."""
+    unit = "delta_degC" if dimension == "temperature_difference" else DIMENSIONS[dimension][0]
+    return registry().Unit(unit)
+
+
+@functools.lru_cache(maxsize=1024)
+def _checked_units(unit_text: str, dimension: str):
+    """The pint units of ``unit_text`` if every check of :func:`to_si` passes for them, else None (the
+    full parse then gives the message)."""
+    try:
+        _parse("1 " + unit_text, dimension, "", "")
+        one = registry().Quantity("1 " + unit_text.replace("^", "**"))
+        return one.units if one.magnitude == 1 else None  # "kg 5" is 5 kg: the full parse reads it
+    except Exception:
+        return None
 
 
 def _finite(x: float, example: str, label: str) -> float:

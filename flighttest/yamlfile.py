@@ -19,13 +19,16 @@ from pydantic import BaseModel, ValidationError
 from .errors import InputError, Problem
 
 __all__ = ["load_yaml", "line_of", "problems_from_validation", "validate", "tag_problems", "yaml11_hint",
-           "MAX_FILE_BYTES", "MAX_NODES"]
+           "MAX_FILE_BYTES", "MAX_NODES", "MAX_DEPTH"]
 
 #: Largest input file read [bytes] (a 100,000-point campaign written point by point is ~10 MB).
 MAX_FILE_BYTES = 64 * 2**20
 #: Most YAML nodes a file may expand to once its aliases are followed (a "billion laughs" file
 #: expands a few lines to ~10^9 nodes; a 100,000-point campaign has ~10^6).
 MAX_NODES = 5_000_000
+#: Deepest nesting of mappings and lists a file may have (a campaign file has 5 levels, an aircraft
+#: file 4; deeper nesting would exhaust Python's recursion in the validation).
+MAX_DEPTH = 50
 
 
 def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
@@ -45,11 +48,14 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
     file = str(path)
     text = _read_text(Path(path), file)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        if _expanded_size(root) > MAX_NODES:
+        root = _compose(text)
+        size, depth = _expanded_size(root) if "&" in text else _plain_size(root)
+        if size > MAX_NODES:
             raise InputError.single(file, f"the YAML aliases expand this file to more than {MAX_NODES:,} nodes or into itself "
                                     "(an alias bomb?); write the values out")
-        data = yaml.load(text, Loader=yaml.SafeLoader)  # noqa: S506 - SafeLoader
+        if depth > MAX_DEPTH:
+            raise InputError.single(file, f"not valid YAML for flighttest: nested too deeply (more than {MAX_DEPTH} levels)")
+        data = yaml.SafeLoader("").construct_document(root) if root is not None else None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         line = mark.line + 1 if mark is not None else None
@@ -60,13 +66,31 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
             reason = f"{reason} (a tab: YAML indents and separates with spaces only)"
         raise InputError.single(file, f"not valid YAML: {reason}", line=line) from None
     except RecursionError:
-        raise InputError.single(file, "not valid YAML for flighttest: nested too deeply") from None
+        raise InputError.single(file, f"not valid YAML for flighttest: nested too deeply (more than {MAX_DEPTH} levels)") from None
     if data is None:
         raise InputError.single(file, "the file is empty")
     problems = list(_duplicate_keys(root, file))
     if problems:
         raise InputError(problems)
     return data, root, text
+
+
+def _compose(text: str) -> yaml.Node | None:
+    """The node tree of ``text``: by libyaml (6x faster) when it is installed and reads the text, else
+    by PyYAML's own parser, whose messages the error path reports. A text with a tab goes to PyYAML,
+    which refuses a tab after ``key:`` where libyaml accepts it: a file reads alike on every machine."""
+    if _fast_loader(text) is not yaml.SafeLoader:
+        try:
+            return yaml.compose(text, Loader=_fast_loader(text))
+        except yaml.YAMLError:
+            pass
+    return yaml.compose(text, Loader=yaml.SafeLoader)
+
+
+def _fast_loader(text: str) -> type:
+    """libyaml's safe loader if it is installed and ``text`` has no tab (see :func:`_compose`)."""
+    fast = getattr(yaml, "CSafeLoader", None)
+    return fast if fast is not None and "\t" not in text else yaml.SafeLoader
 
 
 def _read_text(path: Path, file: str) -> str:
@@ -91,9 +115,24 @@ def _read_text(path: Path, file: str) -> str:
                                 line=line) from None
 
 
-def _expanded_size(root: yaml.Node | None) -> int:
-    """Number of nodes of the tree with every alias followed, counted without expanding it."""
-    sizes: dict[int, int] = {}
+def _plain_size(root: yaml.Node | None) -> tuple[int, int]:
+    """Number of nodes and depth of a tree without aliases (a text without ``&`` has no anchor)."""
+    count, deepest = 0, 0
+    stack = [(root, 1)] if root is not None else []
+    while stack:
+        node, depth = stack.pop()
+        count, deepest = count + 1, max(deepest, depth)
+        if isinstance(node, yaml.MappingNode):
+            stack.extend((n, depth + 1) for pair in node.value for n in pair)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((n, depth + 1) for n in node.value)
+    return count, deepest
+
+
+def _expanded_size(root: yaml.Node | None) -> tuple[int, int]:
+    """Number of nodes and depth of the tree with every alias followed, found without expanding it
+    (both capped just above :data:`MAX_NODES`; an alias into its own parent counts as too many)."""
+    sizes: dict[int, tuple[int, int]] = {}
     entered: set[int] = set()
     stack = [(root, False)] if root is not None else []
     while stack:  # iterative post-order: shared (aliased) nodes are counted once each, then reused
@@ -103,14 +142,16 @@ def _expanded_size(root: yaml.Node | None) -> int:
         children = [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else (
             node.value if isinstance(node, yaml.SequenceNode) else [])
         if children_done:
-            sizes[id(node)] = min(1 + sum(sizes[id(c)] for c in children), MAX_NODES + 1)
+            below = [sizes[id(c)] for c in children]
+            sizes[id(node)] = (min(1 + sum(n for n, _ in below), MAX_NODES + 1),
+                               min(1 + max((d for _, d in below), default=0), MAX_NODES + 1))
         elif id(node) in entered:  # an alias to one of its own parents: infinite
-            return MAX_NODES + 1
+            return MAX_NODES + 1, MAX_NODES + 1
         else:
             entered.add(id(node))
             stack.append((node, True))
             stack.extend((c, False) for c in children if id(c) not in sizes)
-    return sizes.get(id(root), 0)
+    return sizes.get(id(root), (0, 0))
 
 
 def _duplicate_keys(node: yaml.Node | None, file: str, path: str = "", seen_nodes: set[int] | None = None):
@@ -181,15 +222,19 @@ def validate(model: type[BaseModel], data: Any, file: str, root: yaml.Node | Non
 
 def tag_problems(text: str, file: str) -> list[Problem]:
     """Every explicit YAML tag of ``text`` (``!!python/...``, ``!!binary``, ``!!str``, ``!custom``), as problems."""
-    problems = []
-    try:
-        for token in yaml.scan(text, Loader=yaml.SafeLoader):
-            if isinstance(token, yaml.TagToken):
-                handle, suffix = token.value
-                problems.append(Problem(file, token.start_mark.line + 1, "",
-                                        f"YAML tags are not allowed, found {(handle or '') + suffix!r}"))
-    except yaml.YAMLError:  # load_yaml has accepted the text already
-        pass
+    if "!" not in text:  # every tag starts with one
+        return []
+    for loader in dict.fromkeys((_fast_loader(text), yaml.SafeLoader)):
+        problems = []
+        try:
+            for token in yaml.scan(text, Loader=loader):
+                if isinstance(token, yaml.TagToken):
+                    handle, suffix = token.value
+                    problems.append(Problem(file, token.start_mark.line + 1, "",
+                                            f"YAML tags are not allowed, found {(handle or '') + suffix!r}"))
+            return problems
+        except yaml.YAMLError:  # load_yaml has accepted the text: PyYAML's scanner reads it
+            continue
     return problems
 
 

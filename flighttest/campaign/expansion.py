@@ -23,10 +23,20 @@ if TYPE_CHECKING:
 
     from .schema import CampaignFile
 
-__all__ = ["MAX_POINTS", "Row", "expand_range", "expand"]
+__all__ = ["MAX_POINTS", "Row", "expand_range", "expand", "too_many_points"]
 
-#: Largest number of points one matrix (or one range) may expand to.
+#: Largest number of points a campaign may have in all (explicit points and every matrix), and so
+#: one matrix or one range.
 MAX_POINTS = 100_000
+
+
+def too_many_points(explicit: int, from_matrices: int = 0) -> str | None:
+    """Why a campaign of ``explicit`` points and ``from_matrices`` matrix points is refused, or None."""
+    total = explicit + from_matrices
+    if total <= MAX_POINTS:
+        return None
+    return (f"the campaign has {total:,} points ({explicit:,} explicit, {from_matrices:,} from matrices), more than "
+            f"the {MAX_POINTS:,} a campaign may have: split it into several campaigns")
 
 
 def expand_range(spec: Any, dimension: str, *, units_required: bool = True) -> list[str]:
@@ -71,15 +81,11 @@ def expand_range(spec: Any, dimension: str, *, units_required: bool = True) -> l
     ureg = registry()
     si_unit = DIMENSIONS[dimension][0] or "dimensionless"
     unit_text = _unit_text(spec["start"])
-    values = []
-    for i in range(n):
-        x = si["start"] + i * si["step"]
-        if not unit_text:
-            values.append(f"{x:.12g}")
-        else:
-            magnitude = ureg.Quantity(x, si_unit).to(ureg.Quantity(1.0, unit_text.replace("^", "**")).units).magnitude
-            values.append(f"{magnitude:.12g} {unit_text}")
-    return values
+    if not unit_text:
+        return [f"{si['start'] + i * si['step']:.12g}" for i in range(n)]
+    units, start_units = ureg.Unit(si_unit), ureg.Quantity(1.0, unit_text.replace("^", "**")).units  # parsed once
+    return [f"{ureg.Quantity(si['start'] + i * si['step'], units).to(start_units).magnitude:.12g} {unit_text}"
+            for i in range(n)]
 
 
 def _unit_text(value: Any) -> str:
@@ -105,6 +111,10 @@ def expand(spec: CampaignFile, data: dict, root: yaml.Node | None, file: str) ->
     the values as written), and the problems found on the way."""
     problems: list[Problem] = []
     rows: list[Row] = []
+    sizes = [math.prod(len(v) for k, v in m if k not in ("kind", "label") and v is not None) for m in spec.matrices]
+    too_many = too_many_points(len(spec.points), sum(s for s in sizes if s <= MAX_POINTS))
+    if too_many:
+        return rows, [Problem(file, line_of(root, ()), "", too_many)]
     for i, point in enumerate(spec.points):
         given = {k: v for k, v in point.model_dump(exclude={"kind", "label", "reference"}).items() if v is not None}
         raw = data["points"][i]

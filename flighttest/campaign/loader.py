@@ -13,7 +13,7 @@ from pydantic import ValidationError
 from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
-from .expansion import expand
+from .expansion import expand, too_many_points
 from .identity import file_sha256
 from .points import TestPoint, make_points
 from .schema import FORMAT, CampaignFile
@@ -67,6 +67,10 @@ def load_campaign(path: str | Path) -> Campaign:
             file, f"expected a mapping starting with 'format: {FORMAT}', found {type(data).__name__} {data!r:.60}", line=1
         )
 
+    explicit = data.get("points")
+    too_many = too_many_points(len(explicit)) if isinstance(explicit, list) else None
+    if too_many:  # before validating each of them
+        raise InputError.single(file, too_many, "points", line=line_of(root, ("points",)))
     aircraft, aircraft_path, aircraft_problems = _load_aircraft(data.get("aircraft"), path, file, root)
     try:
         spec = CampaignFile.model_validate(data)

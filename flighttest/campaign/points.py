@@ -3,7 +3,7 @@ duplicates, in campaign order."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
 from ..columns import conditions_record
@@ -35,10 +35,12 @@ class TestPoint:
     input_hash: str  #: sha256 of the conditions, the aircraft data, the flighttest version and the physics source
     source: str  #: where in the file the point comes from, e.g. ``matrices.0`` or ``points.3``
     reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
+    #: :meth:`conditions_record`, computed once (by :func:`make_points`, which needs it for the id)
+    record: dict[str, Any] | None = field(default=None, repr=False, compare=False)
 
     def conditions_record(self) -> dict[str, Any]:
         """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""
-        return conditions_record(self.kind, self.conditions)
+        return dict(self.record) if self.record is not None else conditions_record(self.kind, self.conditions)
 
 
 def make_points(rows: list[Row], defaults: dict[str, Any], aircraft: Aircraft, file: str,
@@ -62,5 +64,5 @@ def make_points(rows: list[Row], defaults: dict[str, Any], aircraft: Aircraft, f
             continue
         seen[point_id] = source
         input_hash = identity.input_hash(point_id, record, aircraft_digest)
-        points.append(TestPoint(point_id, row.label, row.kind, conditions, input_hash, source, row.reference))
+        points.append(TestPoint(point_id, row.label, row.kind, conditions, input_hash, source, row.reference, record))
     return points, list(dict.fromkeys(problems))  # a bad default shows up in every point it reaches

@@ -54,11 +54,11 @@ def resolve(row: Row, defaults: dict[str, Any], aircraft: Aircraft, file: str,
 def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Aircraft, file: str, root):
     """The physics conditions of one point, or the problems that prevent them."""
     problems = []
-    point_line = line_of(root, loc)
 
     def problem(key: str | None, message: str):
         origin = where.get(key, loc) if key else loc
-        problems.append(Problem(file, line_of(root, origin) or point_line, ".".join(map(str, origin)), message))
+        line = line_of(root, origin) or line_of(root, loc)
+        problems.append(Problem(file, line, ".".join(map(str, origin)), message))
 
     missing = aircraft.missing_for(kind)
     if missing:

@@ -14,7 +14,7 @@ from ..campaign import Campaign, load_campaign
 from ..columns import CONDITIONS, format_value
 from . import help_text
 
-__all__ = ["add_parser", "run", "matrix_rows"]
+__all__ = ["add_parser", "run", "matrix_rows", "text_table"]
 
 
 def add_parser(subparsers) -> None:
@@ -37,20 +37,19 @@ def matrix_rows(campaign: Campaign) -> tuple[list[str], list[list[str]]]:
     return header, rows
 
 
-def run(args) -> int:
-    from rich.console import Console
-    from rich.table import Table
+def text_table(header: list[str], rows: list[list[str]]) -> str:
+    """``header`` and ``rows`` as aligned plain text, one line per row (linear in the cells: a
+    100,000-point campaign prints in about a second, where a rich table took minutes)."""
+    widths = [max([len(h)] + [len(r[i]) for r in rows]) for i, h in enumerate(header)]
+    lines = [header, ["-" * w for w in widths]] + rows
+    return "\n".join("  ".join(cell.ljust(w) for cell, w in zip(line, widths)).rstrip() for line in lines)
 
+
+def run(args) -> int:
     campaign = load_campaign(args.campaign)
     header, rows = matrix_rows(campaign)
-    console = Console(width=None if sys.stdout.isatty() else 240)
     kinds = {k: sum(p.kind == k for p in campaign.points) for k in ("vmcg", "vmca")}
-    table = Table(title=f"{campaign.title} — {campaign.aircraft.name}", title_justify="left")
-    for name in header:
-        table.add_column(name, no_wrap=name in ("point id", "#"))
-    for row in rows:
-        table.add_row(*row)
-    console.print(table)
     summary = ", ".join(f"{n} {k}" for k, n in kinds.items() if n)
-    console.print(f"{len(rows)} points ({summary}); aircraft {campaign.aircraft_path}; campaign is valid.")
+    sys.stdout.write(f"{campaign.title} — {campaign.aircraft.name}\n{text_table(header, rows)}\n"
+                     f"{len(rows)} points ({summary}); aircraft {campaign.aircraft_path}; campaign is valid.\n")
     return 0

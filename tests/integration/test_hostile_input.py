@@ -76,3 +76,42 @@ def test_the_report_names_a_damaged_stored_aircraft_file(tmp_path):
     (tmp_path / "aircraft.yaml").write_text("a: [\n")
     section = aircraft_section(tmp_path)
     assert section["stored"] and section["rows"] == [] and "not valid YAML" in section["problem"]
+
+
+def _big_campaign(tmp_path: Path, explicit: int, from_matrix: int = 0) -> Path:
+    """A campaign of ``explicit`` points and one matrix of ``from_matrix`` points (weights 0.1 kg apart)."""
+    aircraft = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "twinjet.yaml"
+    lines = [f"format: flighttest-campaign/1\ntitle: big\naircraft: {aircraft}\ndefaults: {{failed_engine: right}}\n"]
+    if explicit:
+        lines.append("points:\n" + "".join(f"  - {{kind: vmcg, weight: {50000 + i / 10:.1f} kg}}\n" for i in range(explicit)))
+    if from_matrix:
+        stop = 60000 + (from_matrix - 1) / 10
+        lines.append(f"matrices:\n  - {{kind: vmcg, weight: {{start: 60000 kg, stop: {stop:.1f} kg, step: 0.1 kg}}}}\n")
+    path = tmp_path / f"big-{explicit}-{from_matrix}.yaml"
+    path.write_text("".join(lines))
+    return path
+
+
+@pytest.mark.parametrize("explicit, from_matrix", [(100_001, 0), (60_000, 40_001)])
+def test_a_campaign_is_capped_at_100000_points_in_all(tmp_path, explicit, from_matrix, capsys):
+    path = _big_campaign(tmp_path, explicit, from_matrix)
+    assert main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"the campaign has {explicit + from_matrix:,} points ({explicit:,} explicit, {from_matrix:,} from matrices)" in err
+    assert "more than the 100,000 a campaign may have" in err and re.search(rf"{re.escape(str(path))}:\d+: ", err)
+
+
+def test_loading_is_linear_in_the_number_of_points(tmp_path):
+    """CPU time of 8,000 points against 2,000 (explicit and from a matrix): 4x when linear, 16x when
+    quadratic; the bound 8x fails a quadratic loader without failing on a busy machine."""
+    from flighttest.campaign import load_campaign
+
+    def cpu(n):
+        path = _big_campaign(tmp_path, n // 2, n // 2)
+        load_campaign(path)  # warm the caches (units, pint) once
+        start = time.process_time()
+        assert len(load_campaign(path).points) == n
+        return time.process_time() - start
+
+    small, large = min(cpu(2000) for _ in range(2)), min(cpu(8000) for _ in range(2))
+    assert large / small < 8.0, f"{small:.2f} s for 2,000 points, {large:.2f} s for 8,000"
