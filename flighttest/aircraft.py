@@ -29,6 +29,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from .plausibility import check_aircraft
 from .quantities import quantity
 from .yamlfile import load_yaml, validate
 
@@ -297,9 +298,12 @@ class Aircraft(_Model):
 
     @model_validator(mode="after")
     def _check(self):
-        names = [e.name for e in self.engines]
-        if len(set(names)) != len(names):
-            raise ValueError(f"engine names must be unique, found {names}")
+        first: dict[str, int] = {}
+        for i, engine in enumerate(self.engines):  # "engines.3.name: ..." locates the message (yamlfile)
+            if engine.name in first:
+                raise ValueError(f"engines.{i}.name: engine names must be unique, {engine.name!r} is "
+                                 f"engines.{first[engine.name]}.name already")
+            first[engine.name] = i
         return self
 
     def missing_for(self, kind: str) -> list[str]:
@@ -335,4 +339,6 @@ def load_aircraft(path: str | Path) -> Aircraft:
         Listing every problem with file, line and field.
     """
     data, root, _ = load_yaml(path)
-    return validate(Aircraft, data, str(path), root)
+    aircraft = validate(Aircraft, data, str(path), root)
+    check_aircraft(aircraft, str(path), root)  # bounds and signs the schema does not check
+    return aircraft

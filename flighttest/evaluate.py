@@ -15,6 +15,7 @@ from typing import Literal
 from .aircraft import Aircraft
 from .air import vmca
 from .campaign import TestPoint
+from .critical_engine import engine_for_single_case, gives_asymmetric_moment
 from .ground import balance_vmcg, find_vmcg
 from .results import BalanceResult, VmcaResult, VmcgResult
 
@@ -26,8 +27,8 @@ class Evaluation:
     """What the physics found for one point."""
 
     #: ``ok``; ``not_demonstrable`` (V_MCG: no controllable engine-failure speed before V_R;
-    #: V_MCA: no balance); ``not_applicable`` (V_MCG: the failed engine gives no asymmetric moment,
-    #: a centre engine; not an error)
+    #: V_MCA: no balance); ``not_applicable`` (V_MCG and V_MCA: the failed engine gives no
+    #: asymmetric moment, a centre engine; not an error)
     status: Literal["ok", "not_demonstrable", "not_applicable"]
     vmcg: VmcgResult | None = None  #: for vmcg points
     balance: BalanceResult | None = None  #: balance-method V_MCG, for vmcg points
@@ -69,5 +70,12 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint, *, keep_histories: bool
             return Evaluation("not_applicable", vmcg=vmcg)
         balance = balance_vmcg(aircraft, point.conditions)
         return Evaluation("ok" if vmcg.status == "ok" else "not_demonstrable", vmcg=vmcg, balance=balance)
+    engine = aircraft.engines[engine_for_single_case(aircraft.engines, point.conditions.failed_engine)]
+    if not gives_asymmetric_moment(engine):  # a centre engine: nothing to control (as for V_MCG)
+        nan = float("nan")
+        return Evaluation("not_applicable", vmca=VmcaResult(
+            "not_applicable", None, None, None, None, None, None, None, nan, nan, None, None, engine.name, 0.0,
+            reason=f"engine {engine.name!r} is on the plane of symmetry: its failure gives no asymmetric thrust "
+                   "moment, so V_MCA does not apply"))
     result = vmca(aircraft, point.conditions)
     return Evaluation("ok" if result.status == "ok" else "not_demonstrable", vmca=result)

@@ -10,6 +10,7 @@ may refuse every explicit tag (:func:`tag_problems`) and hint at YAML 1.1's bool
 from __future__ import annotations
 
 import dataclasses
+import re
 from pathlib import Path
 from typing import Any
 
@@ -193,6 +194,11 @@ def line_of(root: yaml.Node | None, loc: tuple) -> int | None:
     return line
 
 
+#: A check of a whole model (a pydantic model validator) may name the field its message is about by
+#: starting the message with the field's dotted path below that model: ``"engines.3.name: ..."``.
+_FIELD_IN_MESSAGE = re.compile(r"([A-Za-z_]\w*(?:\.\w+)+): (.*)", re.S)
+
+
 def problems_from_validation(exc: ValidationError, file: str, root: yaml.Node | None, prefix: tuple = ()) -> list[Problem]:
     """Turn a pydantic ``ValidationError`` into problems with file, line and field."""
     problems = []
@@ -202,6 +208,10 @@ def problems_from_validation(exc: ValidationError, file: str, root: yaml.Node | 
         for lead in ("Value error, ", "Assertion failed, "):
             if message.startswith(lead):
                 message = message[len(lead) :]
+        located = _FIELD_IN_MESSAGE.match(message) if err["type"] == "value_error" else None
+        if located:  # a model's own check names the field it is about
+            loc = loc + tuple(int(p) if p.isdigit() else p for p in located.group(1).split("."))
+            message = located.group(2)
         if err["type"] == "extra_forbidden":
             message = "unknown key (check the spelling; see the documented keys)"
         elif err["type"] == "missing":

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..conditions import AirConditions
 from ..constants import G0
+from ..critical_engine import engine_for_single_case, gives_asymmetric_moment
 from .equations import balance_terms, iterate_speed, speed_of
 
 if TYPE_CHECKING:
@@ -36,8 +37,12 @@ def crossover_mass(aircraft: Aircraft, conditions: AirConditions) -> float | Non
     -------
     float or None
         The crossover mass [kg]; ``None`` when the branches do not meet at a positive weight and
-        a real speed (for example with zero bank, where V_MCA does not depend on weight).
+        a real speed (for example with zero bank, where V_MCA does not depend on weight), and
+        when the failed engine is on the plane of symmetry (no branches: V_MCA does not apply).
     """
+    engine = aircraft.engines[engine_for_single_case(aircraft.engines, conditions.failed_engine)]
+    if not gives_asymmetric_moment(engine):
+        return None
     bal = balance_terms(aircraft, conditions)
     Yb, Yda, Ydr = bal.Y
     nb, nda, ndr = bal.n

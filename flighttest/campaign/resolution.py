@@ -16,6 +16,7 @@ from ..atmosphere import isa
 from ..conditions import INTEGRATION_STEP, AirConditions, GroundConditions
 from ..constants import DEVIATION_LIMIT
 from ..errors import Problem
+from ..plausibility import point_problems
 from ..yamlfile import line_of
 from .schema import CONDITION_KINDS
 
@@ -71,6 +72,8 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
     names = [e.name for e in aircraft.engines]
     if engine != "critical" and engine not in names:
         problem("failed_engine", f"expected 'critical' or an engine of the aircraft ({', '.join(names)}), found {engine!r}")
+    for key, message in point_problems(values, aircraft):  # weight against the reference mass
+        problem(key, message)
     if problems:
         return None, problems
 

@@ -15,20 +15,29 @@ from flighttest.cli import main
 
 HOSTILE = Path(__file__).resolve().parents[1] / "data" / "hostile"
 
-#: file -> (line, what the message must say). Classes: silent misreadings (number syntax and
-#: ambiguous units), pint's offset-temperature error, YAML hangs (alias bomb, alias cycle), deep
-#: nesting, encoding and tab locations.
+#: The corpus, by class of issue 13: file -> (class, line, what the message must say). Every case is
+#: ``flighttest check FILE``: exit 2, the file and line, the remedy, no traceback, no hang, and the
+#: input files left as they were. Classes: 2 hangs, 3 tracebacks, 4 silent misreadings, 5
+#: plausibility, 7 locations (1 and 6, run directories: ``test_run_directories.py``).
 CASES = {
-    "comma-decimal.yaml": (7, "a comma in a number is ambiguous"),
-    "space-in-number.yaml": (6, "digits separated by a space"),
-    "ambiguous-ton.yaml": (6, "'ton' is ambiguous: write 't' (1000 kg)"),
-    "delta-isa-in-degC.yaml": (7, "'10 delta_degC' or '10 K'"),
-    "alias-bomb.yaml": (1, "the YAML aliases expand this file"),
-    "alias-cycle.yaml": (1, "the YAML aliases expand this file"),
-    "deep-nesting.yaml": (1, "nested too deeply"),
-    "latin1-byte.yaml": (4, "byte 0xe9 is not UTF-8; save the file as UTF-8"),
-    "tab-after-key.yaml": (6, "a tab: YAML indents and separates with spaces"),
-    "range-step-underflow.yaml": (7, "the range has more than 100000 values"),
+    "alias-bomb.yaml": (2, 1, "the YAML aliases expand this file"),
+    "alias-cycle.yaml": (2, 1, "the YAML aliases expand this file"),
+    "delta-isa-in-degC.yaml": (3, 7, "'10 delta_degC' or '10 K'"),
+    "deep-nesting.yaml": (3, 1, "nested too deeply"),
+    "range-step-underflow.yaml": (3, 7, "the range has more than 100000 values"),
+    "comma-decimal.yaml": (4, 7, "a comma in a number is ambiguous"),
+    "space-in-number.yaml": (4, 6, "digits separated by a space"),
+    "ambiguous-ton.yaml": (4, 6, "'ton' is ambiguous: write 't' (1000 kg)"),
+    "weight-in-kg-for-t.yaml": (5, 6, "points.0.weight: the weight is 0.001 times the aircraft's mass.reference_mass"),
+    "aircraft-rudder-limit-in-rad.yaml": (5, 70, "controls.rudder_limit: an angle is within +-90 deg, found 1432 deg"),
+    "aircraft-rudder-limit-70deg.yaml": (5, 70, "controls.rudder_limit: a control limit is at most 60 deg"),
+    "aircraft-c-n-dr-positive.yaml": (5, 63, "aerodynamics.ground_run.C_n_dr: must be < 0 (rudder positive trailing edge left"),
+    "aircraft-c-m-de-positive.yaml": (5, 59, "aerodynamics.ground_run.C_m_de: must be < 0 (elevator positive trailing edge down"),
+    "aircraft-installation-angle-in-rad.yaml": (5, 45, "propulsion.installation_angle: an angle is within +-90 deg"),
+    "aircraft-engines-on-centreline.yaml": (5, 49, "engines: every engine is on the plane of symmetry"),
+    "aircraft-duplicate-engine-name.yaml": (7, 51, "engines.1.name: engine names must be unique, 'left' is engines.0.name"),
+    "latin1-byte.yaml": (7, 4, "byte 0xe9 is not UTF-8; save the file as UTF-8"),
+    "tab-after-key.yaml": (7, 6, "a tab: YAML indents and separates with spaces"),
 }
 
 
@@ -36,17 +45,21 @@ def test_every_corpus_file_has_a_case():
     assert sorted(p.name for p in HOSTILE.glob("*.yaml")) == sorted(CASES)
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("name", sorted(CASES, key=lambda n: (CASES[n][0], n)))
 def test_hostile_file_exits_2_with_file_line_and_remedy(name, capsys):
     path = HOSTILE / name
-    line, says = CASES[name]
+    _, line, says = CASES[name]
+    before = {p: p.read_bytes() for p in (path, *(HOSTILE / "aircraft").glob("*.yaml"))}
     start = time.perf_counter()
     assert main(["check", str(path)]) == 2
     assert time.perf_counter() - start < 10.0, "no hang"
-    err = capsys.readouterr().err
-    assert "Traceback" not in err
-    assert re.search(rf"^error: {re.escape(str(path))}:{line}: ", err, flags=re.M), err
+    captured = capsys.readouterr()
+    err = captured.err
+    assert "Traceback" not in err + captured.out
+    where = path if not name.startswith("aircraft-") else HOSTILE / "aircraft" / name.removeprefix("aircraft-")
+    assert re.search(rf"^error: {re.escape(str(where))}:{line}: ", err, flags=re.M), err
     assert says in err
+    assert {p: p.read_bytes() for p in before} == before, "the input files are left as they were"
 
 
 @pytest.mark.parametrize("path", ["/dev/zero", str(HOSTILE)])
@@ -115,3 +128,19 @@ def test_loading_is_linear_in_the_number_of_points(tmp_path):
 
     small, large = min(cpu(2000) for _ in range(2)), min(cpu(8000) for _ in range(2))
     assert large / small < 8.0, f"{small:.2f} s for 2,000 points, {large:.2f} s for 8,000"
+
+
+def test_a_tri_jet_with_its_centre_engine_failed_is_not_applicable_for_vmca(tmp_path):
+    """Nothing to control: not_applicable (as for V_MCG), not an error nor not_demonstrable; the
+    outboard engine of the same airplane still has its V_MCA."""
+    from flighttest.campaign import load_campaign
+    from flighttest.evaluate import evaluate_point
+
+    path = tmp_path / "trijet.yaml"
+    path.write_text(f"format: flighttest-campaign/1\ntitle: trijet\naircraft: {HOSTILE / 'aircraft' / 'trijet.yaml'}\n"
+                    "points:\n  - {kind: vmca, weight: 500000 lb, failed_engine: centre}\n"
+                    "  - {kind: vmca, weight: 500000 lb, failed_engine: right_outboard}\n")
+    campaign = load_campaign(path)
+    centre, outboard = (evaluate_point(campaign.aircraft, p) for p in campaign.points)
+    assert centre.status == "not_applicable" and "plane of symmetry" in centre.vmca.reason
+    assert outboard.status == "ok" and outboard.vmca.V_mca_cas > 50.0

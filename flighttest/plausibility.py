@@ -1,0 +1,145 @@
+"""Plausibility at load time: physical bounds and documented signs the schema does not check.
+
+One place for these rules. A value that passes its type and unit check can still be a misreading
+(a rudder limit of ``25 rad``, a derivative entered in the other sign convention, a weight of
+``54 kg`` for a 54 t airplane). Each rule below names the field and the convention it enforces;
+a broken rule is an error (exit 2), since the computed speed would look plausible and be wrong.
+
+Rules
+-----
+- Every angle of the aircraft file (any field declared as an angle, including fields added later)
+  lies within +-90 deg (:data:`MAX_ANGLE`): no installation, slip or deflection angle of an
+  airplane is larger; a larger number is a unit mistake (``25`` read in radians is 1432 deg).
+- Control deflection limits (:data:`CONTROL_LIMITS`, and the rudder schedule) are at most 60 deg:
+  the flow on a plain flap control separates beyond about 40 deg, so that transport rudders,
+  ailerons and elevators travel 20-40 deg; 60 deg leaves margin for unusual designs.
+- Signs of derivatives (:data:`SIGNS`), both in ``aerodynamics.ground_run`` and
+  ``aerodynamics.air``. Hard conventions, fixed by the deflection signs of the aircraft format
+  (:mod:`flighttest.aircraft`): ``C_n_dr < 0`` and ``C_Y_dr > 0`` (rudder positive trailing edge
+  left), ``C_l_da > 0`` (aileron positive rolling right), ``C_m_de < 0`` (elevator positive
+  trailing edge down). A wrong sign there is a misread convention. Physics that every airplane the
+  model can represent shares: ``C_Y_beta < 0`` (the fuselage and fin side force opposes the
+  sideslip) and ``C_n_beta > 0`` (weathercock stability: the model has no yaw augmentation, and
+  the pilot laws of HUANG 2011 eqs 21-23 assume a stable airplane). Both are errors too: an
+  airplane that really differs is outside what the model vouches for. Signs that depend on the
+  configuration (``C_l_beta``, ``C_l_dr``, ``C_n_da``, ``C_Y_da``) are not checked.
+- At least one engine is off the plane of symmetry
+  (:func:`flighttest.critical_engine.gives_asymmetric_moment`): otherwise no engine failure gives
+  an asymmetric thrust moment and neither minimum control speed exists.
+- A point's weight lies within :data:`WEIGHT_RANGE` times ``mass.reference_mass`` (when the file
+  gives it): a transport's operating weights span about 0.5-1.1 times a typical reference mass;
+  0.3-2 keeps every real weight and refuses a unit slip (``54 kg`` for ``54 t``), while the yaw
+  inertia, scaled from the reference mass, stays meaningful.
+"""
+
+from __future__ import annotations
+
+import math
+import typing
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel
+
+from .critical_engine import gives_asymmetric_moment
+from .errors import InputError, Problem
+from .yamlfile import line_of
+
+if TYPE_CHECKING:
+    import yaml
+
+    from .aircraft import Aircraft
+
+__all__ = ["MAX_ANGLE", "CONTROL_LIMITS", "SIGNS", "WEIGHT_RANGE", "check_aircraft",
+           "point_problems"]
+
+MAX_ANGLE = math.radians(90.0)  #: largest magnitude of any angle of an aircraft file [rad]
+MAX_CONTROL = math.radians(60.0)  #: largest control deflection limit [rad]
+#: Control limit fields (in ``controls``) bounded by :data:`MAX_CONTROL`.
+CONTROL_LIMITS = ("rudder_limit", "aileron_limit", "elevator_limit")
+#: Derivative -> (required sign, the convention or physics it follows).
+SIGNS: dict[str, tuple[int, str]] = {
+    "C_n_dr": (-1, "rudder positive trailing edge left yaws the nose left"),
+    "C_Y_dr": (+1, "rudder positive trailing edge left gives a side force to the right"),
+    "C_l_da": (+1, "aileron positive rolls the airplane to the right"),
+    "C_m_de": (-1, "elevator positive trailing edge down pitches the nose down"),
+    "C_Y_beta": (-1, "the side force opposes the sideslip"),
+    "C_n_beta": (+1, "weathercock stability; the model has no yaw augmentation"),
+}
+WEIGHT_RANGE = (0.3, 2.0)  #: allowed weight of a point, as multiples of ``mass.reference_mass``
+
+
+def check_aircraft(aircraft: Aircraft, file: str, root: yaml.Node | None) -> None:
+    """Raise :class:`InputError` listing every implausible value of ``aircraft`` (file ``file``,
+    node tree ``root`` for the lines)."""
+    found = list(_angles(aircraft, ()))
+    controls = getattr(aircraft, "controls", None)
+    for name in CONTROL_LIMITS:
+        value = getattr(controls, name, None)
+        if isinstance(value, float) and MAX_CONTROL < abs(value) <= MAX_ANGLE:  # beyond: reported as an angle
+            found.append((("controls", name), f"a control limit is at most 60 deg (no plain control surface "
+                                              f"deflects further), found {math.degrees(value):.0f} deg"))
+    schedule = getattr(controls, "rudder_schedule", None)
+    for i, value in enumerate(getattr(schedule, "limit", None) or []):
+        if MAX_CONTROL < abs(value) <= MAX_ANGLE:
+            found.append((("controls", "rudder_schedule", "limit", i),
+                          f"a rudder limit is at most 60 deg, found {math.degrees(value):.0f} deg"))
+    aerodynamics = getattr(aircraft, "aerodynamics", None)
+    for section in ("ground_run", "air"):
+        data = getattr(aerodynamics, section, None)
+        for name, (sign, why) in SIGNS.items():
+            value = getattr(data, name, None)
+            if isinstance(value, float) and not value * sign > 0:
+                found.append((("aerodynamics", section, name),
+                              f"must be {'> 0' if sign > 0 else '< 0'} ({why}; see the sign conventions of the "
+                              f"aircraft format), found {value:.4g} 1/rad"))
+    engines = getattr(aircraft, "engines", None) or []
+    if engines and not any(gives_asymmetric_moment(e) for e in engines):
+        found.append((("engines",), "every engine is on the plane of symmetry (lateral 0): no engine failure gives "
+                                    "an asymmetric thrust moment; give lateral right of the centreline positive"))
+    # the same messages are found twice where a shared node is reached twice
+    found = [(loc, message) for loc, message in dict.fromkeys(found)]
+    if found:
+        raise InputError([Problem(file, line_of(root, loc), ".".join(map(str, loc)), message) for loc, message in found])
+
+
+def _angles(model: BaseModel, loc: tuple):
+    """(location, message) of every angle field of ``model`` (recursively) beyond :data:`MAX_ANGLE`."""
+    for name, info in type(model).model_fields.items():
+        value = getattr(model, name, None)
+        if isinstance(value, BaseModel):
+            yield from _angles(value, loc + (name,))
+        elif isinstance(value, list) and value and isinstance(value[0], BaseModel):
+            for i, item in enumerate(value):
+                yield from _angles(item, loc + (name, i))
+        elif _is_angle(info.annotation, info.metadata):
+            items = enumerate(value) if isinstance(value, list) else [(None, value)]
+            for i, x in items:
+                if isinstance(x, float) and abs(x) > MAX_ANGLE:
+                    yield (loc + (name,) + ((i,) if i is not None else ()),
+                           f"an angle is within +-90 deg, found {math.degrees(x):.0f} deg (degrees written as rad?)")
+
+
+def _is_angle(annotation: Any, metadata: list) -> bool:
+    """Whether a field (or the items of a list field) is declared as an angle quantity."""
+    for validator in metadata:
+        spec = getattr(getattr(validator, "func", None), "__self__", None)
+        if getattr(spec, "dimension", None) == "angle":
+            return True
+    for arg in typing.get_args(annotation):  # list[Annotated[float, ...]], Optional[...]
+        if typing.get_origin(arg) is typing.Annotated and _is_angle(None, list(typing.get_args(arg)[1:])):
+            return True
+        if arg is not annotation and typing.get_args(arg) and _is_angle(arg, []):
+            return True
+    return False
+
+
+def point_problems(values: dict[str, Any], aircraft: Aircraft) -> list[tuple[str, str]]:
+    """(condition key, message) of every implausible condition of a point (``values``: SI, by key)."""
+    mass = getattr(aircraft, "mass", None)
+    reference = getattr(mass, "reference_mass", None)
+    weight = values.get("weight")
+    low, high = WEIGHT_RANGE
+    if isinstance(reference, float) and isinstance(weight, float) and not low * reference <= weight <= high * reference:
+        return [("weight", f"the weight is {weight / reference:.3g} times the aircraft's mass.reference_mass "
+                           f"({reference:.0f} kg); expected {low} to {high} times (a unit slip, such as kg for t?)")]
+    return []

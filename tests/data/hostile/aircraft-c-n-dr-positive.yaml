@@ -1,0 +1,6 @@
+# Hostile corpus (issue 13): a valid campaign on an aircraft file with a mistake (C_n_dr: "0.18 1/rad")
+format: flighttest-campaign/1
+title: hostile input
+aircraft: aircraft/c-n-dr-positive.yaml
+points:
+  - {kind: vmcg, weight: 70 t, failed_engine: critical}
