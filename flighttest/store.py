@@ -32,7 +32,7 @@ import pandas as pd
 from .errors import InputError
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
 
-__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "results_frame", "jsonable"]
+__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "read_record", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
 #: The ``format`` of a flighttest manifest: what makes a folder recognisably a run directory.
@@ -234,6 +234,59 @@ def _read_json(path: Path) -> dict:
     return data
 
 
+_NUMBER = (int, float)
+#: The shape of a point record (docs/contracts.md): key -> (allowed JSON types, in words). ``None``
+#: in the types allows null; a key not listed is left alone, a listed key may be missing.
+_RECORD_SHAPE: dict[str, tuple[tuple, str]] = {
+    "input_hash": ((str, type(None)), "a string"),
+    "label": ((str, type(None)), "a string"),
+    "conditions": ((dict, type(None)), "an object"),
+    "vmcg": ((dict, type(None)), "an object or null"),
+    "balance": ((dict, type(None)), "an object or null"),
+    "vmca": ((dict, type(None)), "an object or null"),
+    "crossover_mass": ((*_NUMBER, type(None)), "a number or null"),
+    "reference": ((dict, type(None)), "an object or null"),
+    "error": ((str, type(None)), "a string or null"),
+    "rerun_part": ((str, type(None)), "a string"),
+}
+_STATUSES = ("ok", "not_demonstrable", "not_applicable", "error")
+_REMEDY = " (edited by hand? delete the file and run the campaign again with --resume to recompute the point)"
+
+
+def read_record(path: Path) -> dict:
+    """The point record in ``path``, its shape checked (``conditions`` defaults to ``{}``).
+
+    Raises
+    ------
+    flighttest.errors.InputError
+        Naming the file and the field, if the record is not valid JSON or not shaped as
+        flighttest writes it (docs/contracts.md).
+    """
+    record = _read_json(path)
+
+    def wrong(field: str, message: str) -> InputError:
+        return InputError.single(path, message + _REMEDY, field=field)
+
+    missing = [k for k in ("point_id", "kind", "status") if k not in record]
+    if missing:
+        raise wrong("", f"point record lacks {', '.join(missing)}")
+    if not isinstance(record["point_id"], str) or not record["point_id"]:
+        raise wrong("point_id", f"expected the point id, found {record['point_id']!r:.60}")
+    if record["kind"] not in ("vmcg", "vmca"):
+        raise wrong("kind", f"unknown point kind {record['kind']!r:.60}")
+    if record["status"] not in _STATUSES:
+        raise wrong("status", f"expected one of {', '.join(_STATUSES)}, found {record['status']!r:.60}")
+    for key, (types, words) in _RECORD_SHAPE.items():
+        value = record.get(key)
+        if not isinstance(value, types) or isinstance(value, bool) and bool not in types:
+            raise wrong(key, f"expected {words}, found {type(value).__name__} {value!r:.60}")
+    record["conditions"] = record.get("conditions") or {}
+    for key, value in record["conditions"].items():
+        if isinstance(value, (dict, list)):
+            raise wrong(f"conditions.{key}", f"expected a number or a word, found {type(value).__name__}")
+    return record
+
+
 def read_run(out_dir: str | Path) -> tuple[list[dict], dict]:
     """Read the point records and the manifest of a run directory, for the report and other readers.
 
@@ -261,16 +314,7 @@ def read_run(out_dir: str | Path) -> tuple[list[dict], dict]:
     files = sorted((out / "points").glob("*.json"))
     if not files:
         raise InputError.single(out, "not a flighttest run directory: no point records in points/*.json")
-    records = []
-    for path in files:
-        record = _read_json(path)
-        missing = [k for k in ("point_id", "kind", "status") if k not in record]
-        if missing:
-            raise InputError.single(path, f"point record lacks {', '.join(missing)}")
-        if record["kind"] not in ("vmcg", "vmca"):
-            raise InputError.single(path, f"unknown point kind {record['kind']!r}", field="kind")
-        record.setdefault("conditions", {})
-        records.append(record)
+    records = [read_record(path) for path in files]
     manifest = _read_json(out / MANIFEST) if (out / MANIFEST).is_file() else {}
     order = {point_id: i for i, point_id in enumerate(manifest.get("input_hashes") or {})}
     if order:  # exactly the campaign's points: a point removed before a --resume is not shown

@@ -10,8 +10,8 @@ DIR replaces the shipped file of the same name (for example only ``partials/cove
 flighttest's source (``report.html.j2``, ``base.html.j2``, ``report.css``, ``partials/``), installed
 as ``flighttest/templates/``: copy the files to change from there.
 
-Exit status: 0 the report was written, 2 OUT is missing or not a readable run directory, or DIR
-is not a directory.
+Exit status: 0 the report was written, 2 OUT is missing or not a readable run directory (the message
+names a damaged point record), or DIR is not a directory.
 """
 
 from __future__ import annotations
@@ -48,9 +48,21 @@ def add_parser(subparsers) -> None:
 
 
 def run(args) -> int:
+    from ..errors import InputError
     from ..report import render_report
+    from ..report.context import damaged_record
 
-    paths = render_report(args.output, pdf=not args.no_pdf, templates=args.templates)
+    try:
+        paths = render_report(args.output, pdf=not args.no_pdf, templates=args.templates)
+    except InputError:
+        raise
+    except Exception:  # a hand-edited point record the shape check lets through: name it
+        damaged = damaged_record(args.output, args.templates)
+        if damaged is None:
+            raise
+        path, exc = damaged
+        raise InputError.single(path, f"the report cannot show this point record ({type(exc).__name__}: {exc}); "
+                                "edited by hand? delete the file and run the campaign again with --resume") from None
     print(f"report: {paths['html']}")
     if paths["pdf"]:
         print(f"report: {paths['pdf']}")

@@ -17,12 +17,13 @@ from pathlib import Path
 
 from .. import __version__
 from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT, VMC_TO_VSR_LIMIT
-from ..store import read_run
+from ..errors import InputError
+from ..store import read_record, read_run
 from ..units import FOOT, KNOT, POUND
 from . import provenance, vmca, vmcg
 from .conditions import condition_columns, conditions_section, in_unit
 
-__all__ = ["build_context"]
+__all__ = ["build_context", "damaged_record"]
 
 _DEFAULT_BANK_DEG = 5.0  # 25.149(b): at most 5 deg toward the live engines
 
@@ -74,6 +75,28 @@ def build_context(out_dir: str | Path) -> dict:
     """
     out = Path(out_dir)
     records, manifest = read_run(out)
+    return _context(records, manifest, out)
+
+
+def damaged_record(out_dir: str | Path, templates: Path | None = None) -> tuple[Path, Exception] | None:
+    """The first point record of ``out_dir`` that the report cannot show on its own (its context,
+    figures or page fail: a record edited into a shape :func:`flighttest.store.read_record` lets through),
+    with the failure; None when each record renders alone. For the error path of the report."""
+    from .render import make_figures, render_html
+
+    for path in sorted((Path(out_dir) / "points").glob("*.json")):
+        try:
+            context = _context([read_record(path)], {}, Path(out_dir))
+            render_html(context, make_figures(context), templates)
+        except InputError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - any failure of this one record locates the damage
+            return path, exc
+    return None
+
+
+def _context(records: list[dict], manifest: dict, out: Path) -> dict:
+    """:func:`build_context` of the ``records`` and ``manifest`` read from ``out``."""
     vmcg_records = [r for r in records if r["kind"] == "vmcg"]
     vmca_records = [r for r in records if r["kind"] == "vmca"]
     aircraft = provenance.aircraft(out)
