@@ -104,7 +104,6 @@ def _dimensionality(dimension: str):
 _NUMBER_UNIT = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\d\s.+-].*?)\s*$")
 
 
-@functools.lru_cache(maxsize=4096)
 def to_si(value: str | float | int, dimension: str) -> float:
     """Convert a quantity to an SI float.
 
@@ -127,6 +126,14 @@ def to_si(value: str | float | int, dimension: str) -> float:
         If the string cannot be parsed, has no units where units are needed, or has the wrong
         dimension ("54 m" for a mass).
     """
+    if isinstance(value, (str, int, float)):  # hashable: cached (a list from a file is not)
+        return _to_si(value, dimension)
+    return _to_si.__wrapped__(value, dimension)
+
+
+@functools.lru_cache(maxsize=4096)
+def _to_si(value: str | float | int, dimension: str) -> float:
+    """:func:`to_si`, cached."""
     unit, example = DIMENSIONS[dimension]
     label = ("an " if dimension[0] in "aeiou" else "a ") + dimension.replace("_", " ")
     if isinstance(value, bool):

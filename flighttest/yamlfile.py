@@ -46,6 +46,14 @@ def load_yaml(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
     InputError
         If the file is missing, unreadable, not YAML, uses tags, has duplicate keys, or is empty.
     """
+    try:
+        return _load(path)
+    except InputError as exc:  # a problem of the whole file is at its line 1
+        raise InputError([dataclasses.replace(p, line=p.line or 1) for p in exc.problems]) from None
+
+
+def _load(path: str | Path) -> tuple[Any, yaml.Node | None, str]:
+    """:func:`load_yaml`, its problems possibly without a line."""
     file = str(path)
     text = _read_text(Path(path), file)
     try:
