@@ -146,7 +146,7 @@ def _to_si(value: str | float | int, dimension: str) -> float:
         raise UnitError(f"expected {label} such as '{example}', found {type(value).__name__} {value!r}")
     match = _NUMBER_UNIT.fullmatch(value)
     units = _checked_units(match.group(2), dimension) if match and _ambiguity(value) is None else None
-    if units is not None:  # the same float as the full parse, ~20x faster (100,000-point campaigns)
+    if units is not None:  # the same float as the full parse, ~10x faster (100,000-point campaigns)
         quantity = registry().Quantity(float(match.group(1)), units)
         return _finite(float(_to_unit(quantity, dimension)), example, label)
     return _parse(value, dimension, example, label)
