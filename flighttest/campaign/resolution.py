@@ -22,6 +22,7 @@ from ..constants import DEVIATION_LIMIT
 from ..errors import Problem
 from ..interpolation import OutsideTableError
 from ..thrust import ground_run_thrust, point_thrust
+from ..plausibility import point_problems
 from ..yamlfile import line_of
 from ..technique import technique, technique_problems
 from .schema import CONDITION_KINDS
@@ -63,11 +64,11 @@ def resolve(row: Row, defaults: dict[str, Any], aircraft: Aircraft, file: str,
 def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Aircraft, file: str, root):
     """The physics conditions of one point, or the problems that prevent them."""
     problems = []
-    point_line = line_of(root, loc)
 
     def problem(key: str | None, message: str):
         origin = where.get(key, loc) if key else loc
-        problems.append(Problem(file, line_of(root, origin) or point_line, ".".join(map(str, origin)), message))
+        line = line_of(root, origin) or line_of(root, loc)
+        problems.append(Problem(file, line, ".".join(map(str, origin)), message))
 
     configuration = values.get("configuration")
     if configuration is not None and configuration not in aircraft.configuration_names:
@@ -88,6 +89,8 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
     names = [e.name for e in aircraft.engines]
     if engine != "critical" and engine not in names:
         problem("failed_engine", f"expected 'critical' or an engine of the aircraft ({', '.join(names)}), found {engine!r}")
+    for key, message in point_problems(values, aircraft):  # weight against the reference mass
+        problem(key, message)
     if problems:
         return None, problems
 
