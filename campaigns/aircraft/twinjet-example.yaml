@@ -92,6 +92,16 @@ aerodynamics:
     C_l_beta: "-0.10 1/rad"          # [handbook]
     C_l_dr: "0.02 1/rad"             # [handbook]
     C_l_da: "0.10 1/rad"             # [handbook]
+  air:                               # flaps 5, gear up, out of ground effect: for V_MCA (VMCAv1 balance)
+    C_L_max: 2.0                     # [estimated] flaps 5: V_S about 120 KCAS at 60 t, sea level
+    C_Y_beta: "-0.95 1/rad"          # [estimated] the ground-run values, out of ground effect taken the same
+    C_Y_dr: "0.28 1/rad"             # [estimated] as ground_run
+    C_n_beta: "0.11 1/rad"           # [estimated] as ground_run
+    C_n_dr: "-0.17 1/rad"            # [estimated] as ground_run
+    C_n_da: "-0.005 1/rad"           # [handbook] small adverse yaw of the ailerons
+    C_l_beta: "-0.10 1/rad"          # [estimated] as ground_run
+    C_l_dr: "0.02 1/rad"             # [estimated] as ground_run
+    C_l_da: "0.10 1/rad"             # [estimated] as ground_run
 
 controls:
   rudder_limit: "26 deg"             # [published] 737NG rudder travel at low speed

@@ -6,18 +6,22 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import ValidationError
 
 from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
+from ..plan.rules import missing_limits, rule_defaults
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand
 from .flights import Flight, make_flights
 from .identity import file_sha256
 from .points import TestPoint, make_points
 from .schema import FORMAT, CampaignFile
+
+if TYPE_CHECKING:
+    from ..plan.afm import AfmCell
 
 __all__ = ["Campaign", "load_campaign"]
 
@@ -35,6 +39,8 @@ class Campaign:
     campaign_sha256: str  #: of the campaign file's bytes
     aircraft_sha256: str  #: of the aircraft file's bytes
     flights: tuple[Flight, ...] = ()  #: flown engine cuts to review, in file order
+    afm: tuple[AfmCell, ...] = ()  #: the cells of the ``afm:`` tables (their points are in ``points``)
+    rules: str | None = None  #: the rule set (``rules:``); None: today's defaults
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -77,14 +83,20 @@ def load_campaign(path: str | Path) -> Campaign:
                          + aircraft_problems) from None
     if aircraft_problems:
         raise InputError(aircraft_problems)
-    if not spec.points and not spec.matrices and not spec.flights:
-        raise InputError.single(file, "the campaign has no points: give 'points', 'matrices' or 'flights'",
+    if not spec.points and not spec.matrices and not spec.flights and not spec.afm:
+        raise InputError.single(file, "the campaign has no points: give 'points', 'matrices', 'flights' or 'afm'",
                                 line=line_of(root, ()))
 
     rows, problems = expand(spec, data, root, file)
-    defaults = {k: v for k, v in spec.defaults.model_dump().items() if v is not None}
+    # the rule set's limits are defaults below the campaign's own (none without rules:)
+    defaults = {**rule_defaults(spec.rules), **{k: v for k, v in spec.defaults.model_dump().items() if v is not None}}
+    problems += missing_limits(spec.rules, rows, defaults, file, root)
     points, point_problems = make_points(rows, defaults, aircraft, file, root)
     flights, flight_problems = make_flights(spec.flights, data, root, file, path.parent, defaults, aircraft)
+    from ..plan.afm import make_afm  # here: flighttest.plan.afm builds on this package
+
+    afm_points, afm_cells, afm_problems = make_afm(spec.afm, root, file, defaults, aircraft, points)
+    point_problems += afm_problems
     if problems or point_problems or flight_problems:
         raise InputError(problems + point_problems + flight_problems)
     return Campaign(
@@ -93,10 +105,12 @@ def load_campaign(path: str | Path) -> Campaign:
         description=spec.description,
         aircraft_path=aircraft_path,
         aircraft=aircraft,
-        points=tuple(points),
+        points=tuple(points + afm_points),
         campaign_sha256=file_sha256(path),
         aircraft_sha256=file_sha256(aircraft_path),
         flights=tuple(flights),
+        afm=tuple(afm_cells),
+        rules=spec.rules,
     )
 
 

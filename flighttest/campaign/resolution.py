@@ -32,13 +32,15 @@ if TYPE_CHECKING:
     from ..aircraft import Aircraft
     from .expansion import Row
 
-__all__ = ["DEFAULT_T_PD", "DEFAULT_BANK", "resolve"]
+__all__ = ["DEFAULT_T_PD", "DEFAULT_BANK", "OUTSIDE_DATA", "resolve"]
 
 #: The campaign keys that choose a pilot law (:func:`flighttest.technique.technique`).
 _TECHNIQUE = ("rudder_input", "rudder_rate", "elevator_law", "aileron_law")
 #: Default pilot delay [s] and V_MCA bank angle [rad] when the campaign gives none.
 DEFAULT_T_PD = 1.5
 DEFAULT_BANK = math.radians(5.0)
+#: How the problem of a point outside the aircraft's tables begins (an AFM table leaves such a cell blank).
+OUTSIDE_DATA = "the aircraft's data do not cover this point"
 
 
 def resolve(row: Row, defaults: dict[str, Any], aircraft: Aircraft, file: str,
@@ -112,7 +114,7 @@ def _conditions(kind: str, values: dict, where: dict, loc: tuple, aircraft: Airc
                 rotation_speed = aircraft.takeoff.rotation_speed_at(values["weight"], altitude)
             ground_run_thrust(aircraft.propulsion, atm, altitude, rotation_speed, values.get("wind_speed", 0.0))
     except OutsideTableError as exc:
-        problem(None, f"the aircraft's data do not cover this point: {exc}")
+        problem(None, f"{OUTSIDE_DATA}: {exc}")
         return None, problems
     if kind == "vmca":
         return AirConditions(bank=values.get("bank", DEFAULT_BANK), thrust=values.get("thrust"), **common), []

@@ -211,6 +211,11 @@ class FlightSpec(_Conditions):
     engine_cut_time: _scalar(_CUT_TIME) | None = None  #: [s] in the file's time base
 
 
+# the sections of the test plan (flighttest.plan) build on the models above
+from ..plan.afm_spec import AfmSpec  # noqa: E402
+from ..plan.rules import RuleName  # noqa: E402
+
+
 class CampaignFile(_Model):
     """The campaign file as written."""
 
@@ -222,3 +227,5 @@ class CampaignFile(_Model):
     points: list[PointSpec] = []
     matrices: list[MatrixSpec] = []
     flights: list[FlightSpec] = []  #: flown engine cuts to review against the model
+    afm: list[AfmSpec] = []  #: flight-manual tables over pressure altitude and OAT (flighttest.plan.afm)
+    rules: RuleName | None = None  #: the rule set (flighttest.plan.rules); None: today's defaults

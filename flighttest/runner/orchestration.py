@@ -27,6 +27,7 @@ from .. import __version__, sources
 from ..campaign import Campaign
 from ..evaluate import evaluate_point
 from ..errors import InputError
+from ..plan.afm import write_afm
 from ..store import MANIFEST_FORMAT, RunDirectory
 from .flights import review_flights
 from .batches import Evaluator, make_batches, run_batch, stored_or_failed
@@ -182,6 +183,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
     ordered = [records[p.point_id] for p in campaign.points]
     run.write_results(ordered)
     review_flights(campaign, run, resume=resume)
+    write_afm(campaign.afm, ordered, run.path)  # afm.csv: the AFM tables' cells
     merging = None
     if rerun:
         from ..rerunlog import merge_parts
