@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT, VMC_TO_VSR_LIMIT
@@ -48,7 +49,7 @@ if TYPE_CHECKING:
 
     from ..campaign.expansion import Row
 
-__all__ = ["RuleName", "Limit", "RuleSet", "RULE_SETS", "TODAY", "rule_set", "rule_defaults", "missing_limits"]
+__all__ = ["RuleName", "Limit", "RuleSet", "RULE_SETS", "TODAY", "rule_set", "stored_rule_set", "rule_defaults", "missing_limits"]
 
 RuleName = Literal["cs25", "far25", "mil"]
 _LBF = POUND * G0  # 1 lbf [N]
@@ -118,6 +119,19 @@ _KEYS = {"deviation_limit": "vmcg", "bank": "vmca"}
 def rule_set(name: str | None) -> RuleSet:
     """The rule set named ``name`` (``None``: :data:`TODAY`)."""
     return TODAY if name is None else RULE_SETS[name]
+
+
+def stored_rule_set(path: Path) -> RuleSet:
+    """The rule set of a stored campaign file (a run directory's ``campaign.yaml``): its ``rules:``,
+    :data:`TODAY` without it (or when the file is unreadable or names none flighttest knows)."""
+    import yaml
+
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return TODAY
+    name = data.get("rules") if isinstance(data, dict) else None
+    return RULE_SETS.get(name, TODAY) if isinstance(name, str) else TODAY
 
 
 def rule_defaults(name: str | None) -> dict[str, float]:

@@ -16,10 +16,11 @@ from collections import Counter
 from pathlib import Path
 
 from .. import __version__
-from ..constants import DEVIATION_LIMIT, G0, PEDAL_FORCE_LIMIT, VMC_TO_VSR_LIMIT
+from ..constants import DEVIATION_LIMIT, G0, VMC_TO_VSR_LIMIT
+from ..plan.rules import RuleSet, stored_rule_set
 from ..store import read_run
 from ..units import FOOT, KNOT, POUND
-from . import configurations, flights, provenance, vmca, vmcg
+from . import afm, configurations, flights, provenance, vmca, vmcg
 from .conditions import condition_columns, conditions_section, in_unit
 
 __all__ = ["build_context"]
@@ -27,8 +28,9 @@ __all__ = ["build_context"]
 _DEFAULT_BANK_DEG = 5.0  # 25.149(b): at most 5 deg toward the live engines
 
 
-def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dict) -> dict:
-    """The limits the report checks against and the V_EF the V_MCG results ask for (25.107(a)(1): V_EF >= V_MCG)."""
+def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dict, rules: RuleSet) -> dict:
+    """The limits the report checks against (of the campaign's rule set, :mod:`flighttest.plan.rules`)
+    and the V_EF the V_MCG results ask for (25.107(a)(1): V_EF >= V_MCG)."""
     limits = sorted({r["conditions"].get("deviation_limit_m", (r.get("vmcg") or {}).get("deviation_limit", DEVIATION_LIMIT))
                      for r in vmcg_records} or {DEVIATION_LIMIT})
     banks = sorted({r["conditions"]["bank_deg"] for r in vmca_records if r["conditions"].get("bank_deg") is not None})
@@ -36,10 +38,13 @@ def _criteria(vmcg_records: list[dict], vmca_records: list[dict], governing: dic
     return {
         "deviation_limits_m": limits,
         "deviation_limits_ft": [v / FOOT for v in limits],
-        "pedal_force_N": PEDAL_FORCE_LIMIT,
-        "pedal_force_lbf": PEDAL_FORCE_LIMIT / (POUND * G0),  # 1 lbf = 1 lb x standard gravity
+        "pedal_force_N": rules.pedal_force.value,
+        "pedal_force_lbf": rules.pedal_force.value / (POUND * G0),  # 1 lbf = 1 lb x standard gravity
         "banks_deg": banks or [_DEFAULT_BANK_DEG],
-        "vsr_factor": VMC_TO_VSR_LIMIT,
+        "vsr_factor": VMC_TO_VSR_LIMIT,  # what meets_113_vsr checks; a requirement only where the rule set says
+        "vsr_required": rules.vsr_factor.value is not None,
+        "rules": {"name": rules.name, "title": rules.title,
+                  **{k: getattr(rules, k).citation for k in ("deviation_limit", "pedal_force", "bank", "vsr_factor")}},
         "vef_min_kt": in_unit(vef_min, KNOT),
         "vef_min_mps": vef_min,
     }
@@ -85,7 +90,8 @@ def build_context(out_dir: str | Path) -> dict:
     dict
         Keys: ``title``, ``aircraft``, ``cover``, ``criteria``, ``technique``, ``conditions``, ``table1``,
         ``details``, ``details_left_out``, ``matrix``, ``vmca``, ``configurations`` (None with one
-        configuration), ``failed``, ``flights`` (None without flown cuts), ``manifest``. Speeds in
+        configuration), ``failed``, ``flights`` (None without flown cuts), ``afm`` (None without AFM
+        tables), ``manifest``. Speeds in
         knots are calibrated airspeeds (KCAS) unless a key says ``ktas``.
 
     Raises
@@ -122,7 +128,7 @@ def build_context(out_dir: str | Path) -> dict:
             "status_counts": dict(sorted(Counter(r["status"] for r in records).items())),
             "run_dir": str(out.resolve()),
         },
-        "criteria": _criteria(vmcg_records, vmca_records, governing),
+        "criteria": _criteria(vmcg_records, vmca_records, governing, stored_rule_set(out / "campaign.yaml")),
         "technique": _technique(vmcg_records),
         "conditions": {
             "vmcg": conditions_section(vmcg_records, vmcg_columns, vmcg_constant),
@@ -136,5 +142,6 @@ def build_context(out_dir: str | Path) -> dict:
         "configurations": configurations.comparison(records),
         "failed": _failed(records),
         "flights": flights.flights(out, manifest),
+        "afm": afm.afm(out),
         "manifest": provenance.manifest_rows(manifest),
     }

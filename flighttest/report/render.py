@@ -23,6 +23,7 @@ from markupsafe import Markup
 from ..errors import InputError
 from .context import build_context
 from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
+from .figures_afm import figure_afm
 from .figures_flights import figure_buildup, figure_flight
 from .figures_vmca import figure_vmca
 
@@ -120,7 +121,8 @@ def make_figures(context: dict) -> dict:
     -------
     dict
         ``details`` (point_id -> SVG), ``matrix`` (SVG or None), ``vmca`` (one SVG per sweep),
-        ``flights`` (flight_id -> SVG) and ``buildups`` (one SVG per group of flown cuts).
+        ``flights`` (flight_id -> SVG), ``buildups`` (one SVG per group of flown cuts) and ``afm`` (one
+        SVG per AFM entry).
     """
     details = {}
     for d in context["details"]:
@@ -136,6 +138,7 @@ def make_figures(context: dict) -> dict:
         "flights": {c["flight_id"]: to_svg(figure_flight(c), c["flight_id"])
                     for c in (context["flights"] or {}).get("cuts", []) if c["status"] == "ok"},
         "buildups": [to_svg(figure_buildup(g), f"buildup-{i}") for i, g in enumerate((context["flights"] or {}).get("groups", []))],
+        "afm": [to_svg(figure_afm(e["tables"]), f"afm-{i}") for i, e in enumerate(context.get("afm") or [])],
     }
 
 
@@ -158,6 +161,7 @@ def render_html(context: dict, figures: dict, templates: str | Path | None = Non
         "vmca": [Markup(v) for v in figures["vmca"]],
         "flights": {k: Markup(v) for k, v in figures["flights"].items()},
         "buildups": [Markup(v) for v in figures["buildups"]],
+        "afm": [Markup(v) for v in figures.get("afm", [])],
     }
     return _environment(_folder(templates)).get_template("report.html.j2").render(**context, figures=safe)
 
@@ -224,6 +228,7 @@ def render_report(out_dir: str | Path, pdf: bool = True, templates: str | Path |
     named.update({f"vmca-{i}": svg for i, svg in enumerate(figures["vmca"])})
     named.update({k: svg for k, svg in figures["flights"].items()})
     named.update({f"buildup-{i}": svg for i, svg in enumerate(figures["buildups"])})
+    named.update({f"afm-{i}": svg for i, svg in enumerate(figures["afm"])})
     for name, svg in named.items():
         path = figure_dir / f"{name}.svg"
         path.write_text(svg, encoding="utf-8")
