@@ -38,6 +38,7 @@ Keys a point may carry (:data:`CONDITION_KINDS` says which kinds use which key):
 ``rotation_speed``  V_R, CAS ("120 kt"); default: the aircraft's (from its schedule at  [vmcg]
                     the point's weight and pressure altitude when it gives one)
 ``deviation_limit`` largest lateral deviation allowed ("9 m", "30 ft"); default 9 m   [vmcg]
+                    (30 ft with ``rules: cs25`` or ``far25``)
 ``deviation_at``    ``cg`` or ``main_gear``: where the deviation is measured          [vmcg]
 ``integration_step``  time step of the engine-failure runs, 1 ms to 0.05 s; default  [vmcg]
                     ``flighttest.conditions.INTEGRATION_STEP`` (0.04 s). Halve it to check
@@ -57,6 +58,13 @@ A point gets a readable ``label`` (its own, or built from the values that vary) 
 the same id in every campaign and every run. Its ``input_hash`` adds the aircraft data and the
 flighttest version and a digest of the physics source (:mod:`flighttest.sources`): a stored result
 is reused on ``--resume`` only when that hash matches, so an edited physics file recomputes every point.
+
+Two sections of the test plan (``docs/afm.md``): ``afm:``, a list of flight-manual tables (a weight,
+configuration and any point key, ``pressure_altitude`` and ``oat`` lists or ranges, ``compute:
+[vmcg, vmca]``) expanded into ordinary points, a grid point outside the aircraft's thrust data
+being a blank cell of ``afm.csv`` rather than an error (:mod:`flighttest.plan.afm`); and
+``rules: cs25 | far25 | mil``, the rule set whose deviation limit and V_MCA bank become defaults
+below the campaign's own (absent: 9 m and 5 deg as before; :mod:`flighttest.plan.rules`).
 
 Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
 the file, line and field.
