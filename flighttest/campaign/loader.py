@@ -17,6 +17,7 @@ from .expansion import expand
 from .flights import Flight, make_flights
 from .identity import file_sha256
 from .points import TestPoint, make_points
+from ..plan.cards import CardsSpec
 from .schema import FORMAT, CampaignFile
 
 __all__ = ["Campaign", "load_campaign"]
@@ -35,6 +36,7 @@ class Campaign:
     campaign_sha256: str  #: of the campaign file's bytes
     aircraft_sha256: str  #: of the aircraft file's bytes
     flights: tuple[Flight, ...] = ()  #: flown engine cuts to review, in file order
+    cards: CardsSpec | None = None  #: the ``cards:`` section: write build-up test cards (flighttest.plan.cards)
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -97,6 +99,7 @@ def load_campaign(path: str | Path) -> Campaign:
         campaign_sha256=file_sha256(path),
         aircraft_sha256=file_sha256(aircraft_path),
         flights=tuple(flights),
+        cards=spec.cards,
     )
 
 

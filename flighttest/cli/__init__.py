@@ -1,4 +1,4 @@
-"""The ``flighttest`` command: ``flighttest run | check | report | view``.
+"""The ``flighttest`` command: ``flighttest run | check | report | cards | view``.
 
 Each subcommand is a module of this package with ``add_parser(subparsers)`` and
 ``run(args) -> int``; :data:`SUBCOMMANDS` lists them in the order of ``--help``.
@@ -21,7 +21,7 @@ from ..errors import InputError
 __all__ = ["main", "CommandError", "SUBCOMMANDS"]
 
 #: Subcommand modules (``flighttest.cli.<name>``), in the order of ``--help``.
-SUBCOMMANDS = ("run", "check", "report", "view")
+SUBCOMMANDS = ("run", "check", "report", "cards", "view")
 
 
 def help_text(docstring: str) -> str:

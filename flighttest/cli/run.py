@@ -4,7 +4,8 @@ Points run in parallel on local processes (``--jobs``) or on a Dask cluster (``-
 ``--scheduler`` for an existing one). Each finished point is stored at once in OUT/points/, so an
 interrupted run continues with ``--resume``, which skips every point already computed from the
 same inputs. OUT gets results.csv and results.parquet (one row per point), manifest.json, the
-Rerun log timehistories.rrd and the report (report.html, report.pdf).
+Rerun log timehistories.rrd and the report (report.html, report.pdf); with a ``cards:`` section in
+the campaign also the build-up test cards (OUT/cards/, OUT/cards.pdf; see ``flighttest cards``).
 
 An existing OUT is never overwritten without ``--force``.
 
@@ -88,6 +89,7 @@ def run(args) -> int:
 
     try:
         render_report(outcome.run.path, pdf=not args.no_pdf, templates=args.templates)  # while the Rerun log merges
+        cards_status = _cards(campaign, outcome, args)
     finally:
         rerun_log, rerun_error = None, None
         if outcome.rerun_merge is not None:
@@ -113,4 +115,15 @@ def run(args) -> int:
         print(f"failed: {point_id} ({record['label']}): {record['error']}", file=sys.stderr)
     if len(failed) > 10:
         print(f"... and {len(failed) - 10} more failed points (see results.csv)", file=sys.stderr)
-    return 1 if failed or rerun_error else 0
+    return 1 if failed or rerun_error or cards_status else 0
+
+
+def _cards(campaign, outcome, args) -> int:
+    """The build-up test cards when the campaign has a ``cards:`` section (exit status 1: a cut failed;
+    without a V_MCG result there is no card, and the failed points already give status 1)."""
+    from ..plan.card_output import CARD_STATUSES, write_cards
+    from .cards import report_cards
+
+    if campaign.cards is None or not any(r["kind"] == "vmcg" and r["status"] in CARD_STATUSES for r in outcome.records):
+        return 0
+    return report_cards(write_cards(outcome.run.path, campaign.cards, pdf=not args.no_pdf, templates=args.templates))
