@@ -87,6 +87,9 @@ def load_campaign(path: str | Path) -> Campaign:
     defaults = {k: v for k, v in spec.defaults.model_dump().items() if v is not None}
     points, point_problems = make_points(rows, defaults, aircraft, file, root)
     flights, flight_problems = make_flights(spec.flights, data, root, file, path.parent, defaults, aircraft)
+    if spec.cards is not None and not any(p.kind == "vmcg" for p in points):
+        problems.append(Problem(file, line_of(root, ("cards",)), "cards", "build-up cards are for V_MCG points: "
+                                "the campaign has none (remove 'cards' or add a vmcg point)"))
     if problems or point_problems or flight_problems:
         raise InputError(problems + point_problems + flight_problems)
     return Campaign(

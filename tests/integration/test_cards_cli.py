@@ -100,3 +100,9 @@ def test_vmca_only_run_has_no_cards(tmp_path, capsys):
     assert main(["run", str(campaign), "-o", str(out), "--jobs", "1", "--no-rerun", "--no-pdf"]) == 0
     assert main(["cards", str(out)]) == 2
     assert "no V_MCG point with a result" in capsys.readouterr().err
+
+
+def test_cards_section_without_vmcg_points_exits_2(tmp_path, capsys):
+    path = write_campaign(tmp_path, {}, [{"kind": "vmca"}])
+    assert main(["check", str(path)]) == 2
+    assert "cards: build-up cards are for V_MCG points" in capsys.readouterr().err
