@@ -12,12 +12,12 @@ from pydantic import ValidationError
 
 from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
+from ..plan.cards import CardsSpec
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand
 from .flights import Flight, make_flights
 from .identity import file_sha256
 from .points import TestPoint, make_points
-from ..plan.cards import CardsSpec
 from .schema import FORMAT, CampaignFile
 
 __all__ = ["Campaign", "load_campaign"]
