@@ -13,6 +13,7 @@ from pydantic import ValidationError
 from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
 from ..plan.rules import missing_limits, rule_defaults
+from ..plan.cards import CardsSpec
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand, too_many_points
 from .flights import Flight, make_flights
@@ -41,6 +42,7 @@ class Campaign:
     flights: tuple[Flight, ...] = ()  #: flown engine cuts to review, in file order
     afm: tuple[AfmCell, ...] = ()  #: the cells of the ``afm:`` tables (their points are in ``points``)
     rules: str | None = None  #: the rule set (``rules:``); None: today's defaults
+    cards: CardsSpec | None = None  #: the ``cards:`` section: write build-up test cards (flighttest.plan.cards)
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -101,6 +103,9 @@ def load_campaign(path: str | Path) -> Campaign:
 
     afm_points, afm_cells, afm_problems = make_afm(spec.afm, root, file, defaults, aircraft, points)
     point_problems += afm_problems
+    if spec.cards is not None and not any(p.kind == "vmcg" for p in points):
+        problems.append(Problem(file, line_of(root, ("cards",)), "cards", "build-up cards are for V_MCG points: "
+                                "the campaign has none (remove 'cards' or add a vmcg point)"))
     if problems or point_problems or flight_problems:
         raise InputError(problems + point_problems + flight_problems)
     return Campaign(
@@ -115,6 +120,7 @@ def load_campaign(path: str | Path) -> Campaign:
         flights=tuple(flights),
         afm=tuple(afm_cells),
         rules=spec.rules,
+        cards=spec.cards,
     )
 
 

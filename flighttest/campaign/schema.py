@@ -15,6 +15,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from ..conditions import INTEGRATION_STEP_BOUNDS
+from ..plan.cards import CardsSpec
 from ..quantities import QuantitySpec
 from ..technique import AILERON_LAWS, ELEVATOR_LAWS, ENGINE_FAILURES, RUDDER_INPUTS
 from .expansion import expand_range
@@ -230,3 +231,4 @@ class CampaignFile(_Model):
     flights: list[FlightSpec] = []  #: flown engine cuts to review against the model
     afm: list[AfmSpec] = []  #: flight-manual tables over pressure altitude and OAT (flighttest.plan.afm)
     rules: RuleName | None = None  #: the rule set (flighttest.plan.rules); None: today's defaults
+    cards: CardsSpec | None = None  #: build-up test cards of the V_MCG points (flighttest.plan.cards)
