@@ -50,6 +50,8 @@ def find_vmcg(
     scan_step: float = 2.0,
     keep_histories: bool = False,
     dt: float | None = None,
+    hint: float | None = None,
+    peaks: bool = True,
 ) -> VmcgResult:
     """Lowest engine-failure speed that demonstrates control on the ground (V_MCG).
 
@@ -71,6 +73,15 @@ def find_vmcg(
     dt : float, optional
         Integration step [s]; default ``conditions.integration_step`` (the campaign key
         ``integration_step``, ``conditions.INTEGRATION_STEP`` unless set).
+    hint : float, optional
+        A V_MCG expected near this one, CAS [m/s] (an uncertainty sample: its base point's). The
+        downward scan starts on its grid at or just above the hint instead of just below V_R, and
+        widens upward while the runs fail, until bracketed: V_mcg is the unhinted search's (the same
+        grid, the same bisection) in about half the runs. Only the window's upper end differs: the
+        highest controllable speed tried, a lower bound of the unhinted one.
+    peaks : bool
+        Keep the governing run's history and compute its peaks (:attr:`VmcgResult.peaks`); False
+        saves a run when only V_MCG is wanted (``governing`` then has no history).
 
     Returns
     -------
@@ -90,7 +101,7 @@ def find_vmcg(
     dt = conditions.integration_step if dt is None else dt
     results = [
         search_model(build_model(aircraft, conditions, aircraft.engines[i].name), conditions, tolerance=tolerance,
-                     scan_step=scan_step, keep_histories=keep_histories, dt=dt)
+                     scan_step=scan_step, keep_histories=keep_histories, dt=dt, hint=hint, peaks=peaks)
         for i in engines_to_evaluate(aircraft.engines, conditions.failed_engine, conditions.crosswind)
     ]
     return most_adverse(results, lambda r: r.V_mcg, closeness=lambda r: r.best_d_max)
@@ -105,6 +116,8 @@ def search_model(
     keep_histories: bool = False,
     dt: float = DT,
     V_min: float = 5.0,
+    hint: float | None = None,
+    peaks: bool = True,
 ) -> VmcgResult:
     """The V_MCG search of :func:`find_vmcg` on one resolved model (one failed engine)."""
     limit = conditions.deviation_limit
@@ -128,8 +141,22 @@ def search_model(
     V_min = max(V_min, float(tas_to_cas(V_min - model.params.wind_x, model.atmosphere)))
     V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
     lowest_pass = lower_fail = None
-    for k in range(1, max(1, int((V_R - V_min) / scan_step)) + 1):
+    k_top = max(1, int((V_R - V_min) / scan_step))
+    # The scan's grid is V_R - k scan_step whether hinted or not: a hint only chooses where on it
+    # the scan starts (at or just above the hint), so V_MCG is the unhinted search's.
+    k = 1 if hint is None else min(max(1, int((V_R - hint) / scan_step)), k_top)
+    run = simulate(round(V_R - k * scan_step, 6))
+    while k > 1 and not (passes(run) or run.summary.outcome == "not_parallel"):
+        lower_fail, k = run, k - 1  # a failure at the hint: widen upward until bracketed
         run = simulate(round(V_R - k * scan_step, 6))
+    if lower_fail is not None:  # widened: ``run`` is the first speed above the failures
+        if passes(run):
+            lowest_pass = run
+        elif run.summary.outcome == "not_parallel":
+            V_above = run.summary.V_ef
+        else:
+            lower_fail = run  # every speed up to just below V_R fails
+    while lower_fail is None:  # the downward scan, from ``run``
         if passes(run):
             lowest_pass = run
         elif run.summary.outcome == "not_parallel" and lowest_pass is None:
@@ -137,6 +164,10 @@ def search_model(
         else:
             lower_fail = run
             break
+        k += 1
+        if k > k_top:
+            break
+        run = simulate(round(V_R - k * scan_step, 6))
 
     if lowest_pass is None and lower_fail is not None:
         # Straight from not_parallel to a failure: a window, if any, is at the parallel boundary.
@@ -170,12 +201,12 @@ def search_model(
         else:
             lo = run.summary.V_ef
     window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
-    governing = lowest_pass if lowest_pass.history is not None else run_model(
+    governing = lowest_pass if lowest_pass.history is not None or not peaks else run_model(
         model, lowest_pass.summary.V_ef, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
         keep_history=True)
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
                       best, window, tuple(runs), governing, reason=reason, tolerance=tolerance,
-                      peaks=run_peaks(model, governing.history))
+                      peaks=run_peaks(model, governing.history) if peaks else None)
 
 
 def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:
