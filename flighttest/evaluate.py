@@ -15,6 +15,7 @@ from typing import Literal
 from .aircraft import Aircraft
 from .air import vmca
 from .campaign import TestPoint
+from .conditions import GroundConditions
 from .ground import balance_vmcg, find_vmcg
 from .results import BalanceResult, VmcaResult, VmcgResult
 
@@ -45,6 +46,22 @@ class Evaluation:
         return self.vmcg if self.vmcg is not None else self.vmca
 
 
+#: This process's V_MCG of the base points of uncertainty samples: the aircraft, and conditions -> V [m/s] or None.
+_BASES: dict = {"aircraft": None, "vmcg": {}}
+
+
+def _base_vmcg(aircraft: Aircraft, base: GroundConditions) -> float | None:
+    """V_MCG of a sample's base point [m/s] (None if not demonstrable), the hint of the sample's
+    search; computed once per process. The hint changes only the work, not the result."""
+    if _BASES["aircraft"] is not aircraft:
+        if _BASES["aircraft"] != aircraft:  # each batch brings its own copy of the same aircraft
+            _BASES["vmcg"] = {}
+        _BASES["aircraft"] = aircraft
+    if base not in _BASES["vmcg"]:
+        _BASES["vmcg"][base] = find_vmcg(aircraft, base, peaks=False).V_mcg
+    return _BASES["vmcg"][base]
+
+
 def evaluate_point(aircraft: Aircraft, point: TestPoint, *, keep_histories: bool = False) -> Evaluation:
     """V_MCG (search and balance) or V_MCA of one test point.
 
@@ -58,11 +75,18 @@ def evaluate_point(aircraft: Aircraft, point: TestPoint, *, keep_histories: bool
         Keep the time history of every run of a V_MCG search (for the Rerun log), not only the
         governing run's.
 
+    An uncertainty sample (``point.sample_of``) gets its V_MCG only (no balance method, no peaks
+    or governing history), its search hinted with its base point's V_MCG.
+
     Returns
     -------
     Evaluation
         Exceptions from the physics propagate: the runner records them as ``status: error``.
     """
+    if point.sample_of is not None:  # an uncertainty sample: V_MCG only, searched from its base point's
+        vmcg = find_vmcg(aircraft, point.conditions, keep_histories=keep_histories, peaks=False,
+                         hint=_base_vmcg(aircraft, point.sample_of))
+        return Evaluation(vmcg.status, vmcg=vmcg)
     if point.kind == "vmcg":
         vmcg = find_vmcg(aircraft, point.conditions, keep_histories=keep_histories)
         if vmcg.status == "not_applicable":

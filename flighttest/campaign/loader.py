@@ -12,6 +12,7 @@ from pydantic import ValidationError
 
 from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
+from ..plan.uncertainty import Uncertainty, make_uncertainty
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand
 from .flights import Flight, make_flights
@@ -35,6 +36,7 @@ class Campaign:
     campaign_sha256: str  #: of the campaign file's bytes
     aircraft_sha256: str  #: of the aircraft file's bytes
     flights: tuple[Flight, ...] = ()  #: flown engine cuts to review, in file order
+    uncertainty: Uncertainty | None = None  #: the ``uncertainty:`` section (its points are in ``points``)
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -87,16 +89,21 @@ def load_campaign(path: str | Path) -> Campaign:
     flights, flight_problems = make_flights(spec.flights, data, root, file, path.parent, defaults, aircraft)
     if problems or point_problems or flight_problems:
         raise InputError(problems + point_problems + flight_problems)
+    uncertainty, sampled, uncertainty_problems = make_uncertainty(spec.uncertainty, points, rows, defaults, aircraft,
+                                                                  file, root)
+    if uncertainty_problems:
+        raise InputError(uncertainty_problems)
     return Campaign(
         path=path,
         title=spec.title,
         description=spec.description,
         aircraft_path=aircraft_path,
         aircraft=aircraft,
-        points=tuple(points),
+        points=tuple(points + sampled),
         campaign_sha256=file_sha256(path),
         aircraft_sha256=file_sha256(aircraft_path),
         flights=tuple(flights),
+        uncertainty=uncertainty,
     )
 
 

@@ -35,6 +35,9 @@ class TestPoint:
     input_hash: str  #: sha256 of the conditions, the aircraft data, the flighttest version and the physics source
     source: str  #: where in the file the point comes from, e.g. ``matrices.0`` or ``points.3``
     reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
+    #: an uncertainty sample's base point conditions (:mod:`flighttest.plan.uncertainty`): its V_MCG
+    #: search starts at the base point's V_MCG, and it computes V_MCG only; None for every other point
+    sample_of: GroundConditions | None = None
 
     def conditions_record(self) -> dict[str, Any]:
         """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""

@@ -15,6 +15,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from ..conditions import INTEGRATION_STEP_BOUNDS
+from ..plan.uncertainty_spec import UncertaintySpec
 from ..quantities import QuantitySpec
 from ..technique import AILERON_LAWS, ELEVATOR_LAWS, ENGINE_FAILURES, RUDDER_INPUTS
 from .expansion import expand_range
@@ -222,3 +223,4 @@ class CampaignFile(_Model):
     points: list[PointSpec] = []
     matrices: list[MatrixSpec] = []
     flights: list[FlightSpec] = []  #: flown engine cuts to review against the model
+    uncertainty: UncertaintySpec | None = None  #: Monte Carlo and sensitivity (:mod:`flighttest.plan.uncertainty`)

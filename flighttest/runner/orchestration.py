@@ -28,6 +28,7 @@ from ..campaign import Campaign
 from ..evaluate import evaluate_point
 from ..errors import InputError
 from ..store import MANIFEST_FORMAT, RunDirectory
+from ..plan.uncertainty_stats import write_uncertainty
 from .flights import review_flights
 from .batches import Evaluator, make_batches, run_batch, stored_or_failed
 from .executors import Executor, LocalExecutor
@@ -182,6 +183,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
     ordered = [records[p.point_id] for p in campaign.points]
     run.write_results(ordered)
     review_flights(campaign, run, resume=resume)
+    write_uncertainty(campaign.uncertainty, run, ordered)
     merging = None
     if rerun:
         from ..rerunlog import merge_parts

@@ -1,0 +1,46 @@
+"""An uncertainty run end to end: the same seed gives byte-identical outputs whatever --jobs, and resume reuses the samples."""
+
+from pathlib import Path
+
+import pandas as pd
+
+from flighttest.campaign import load_campaign
+from flighttest.runner import run_campaign
+from flighttest.runner.executors import LocalExecutor
+
+AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "twinjet-example.yaml"
+CAMPAIGN = f"""format: flighttest-campaign/1
+title: uncertainty run
+aircraft: {AIRCRAFT}
+defaults: {{weight: 70 t, cg: 25 %, failed_engine: right}}
+points:
+  - {{kind: vmcg, label: base, t_pd: 1 s}}
+uncertainty:
+  samples: 6
+  seed: 7
+  inputs:
+    t_pd: {{distribution: normal, mean: 1 s, sd: 0.3 s, low: 0.4 s, high: 1.6 s}}
+    thrust_scale: {{distribution: uniform, low: 0.95, high: 1.05}}
+"""
+
+
+def test_same_seed_same_bytes_whatever_the_jobs(tmp_path):
+    path = tmp_path / "u.yaml"
+    path.write_text(CAMPAIGN)
+    campaign = load_campaign(path)
+    assert len(campaign.points) == 1 + 6 + 4
+    one = run_campaign(campaign, tmp_path / "one", LocalExecutor(1), progress_stream=open("/dev/null", "w"))
+    two = run_campaign(load_campaign(path), tmp_path / "two", LocalExecutor(2), batch_size=1,
+                       progress_stream=open("/dev/null", "w"))
+    for name in ("uncertainty.csv", "uncertainty_tornado.csv", "uncertainty.json", "results.csv"):
+        assert (tmp_path / "one" / name).read_bytes() == (tmp_path / "two" / name).read_bytes(), name
+    table = pd.read_csv(tmp_path / "one" / "uncertainty.csv")
+    assert table.loc[0, "status"] == "ok" and table.loc[0, "samples"] == 6
+    speeds = sorted(r["vmcg"]["V_mcg"] for r in one.records if r["point_id"] in campaign.uncertainty.bases[0].sample_ids)
+    assert table.loc[0, "vmcg_p50_mps"] == speeds[2]  # ceil(0.5 * 6) = 3rd
+    tornado = pd.read_csv(tmp_path / "one" / "uncertainty_tornado.csv").set_index("input")
+    assert tornado.loc["t_pd", "vmcg_high_kt"] > tornado.loc["t_pd", "vmcg_nominal_kt"] > tornado.loc["t_pd", "vmcg_low_kt"]
+    again = run_campaign(load_campaign(path), tmp_path / "one", LocalExecutor(1), resume=True,
+                         progress_stream=open("/dev/null", "w"))
+    assert not again.computed and len(again.reused) == 11
+    assert (tmp_path / "one" / "uncertainty.csv").read_bytes() == (tmp_path / "two" / "uncertainty.csv").read_bytes()
