@@ -58,6 +58,13 @@ the same id in every campaign and every run. Its ``input_hash`` adds the aircraf
 flighttest version and a digest of the physics source (:mod:`flighttest.sources`): a stored result
 is reused on ``--resume`` only when that hash matches, so an edited physics file recomputes every point.
 
+An optional ``uncertainty:`` section (``samples``, ``seed``, ``points`` by label, ``inputs``: a
+``normal`` / ``uniform`` / ``triangular`` distribution with bounds ``low`` and ``high`` per V_MCG
+condition key or ``crosswind``) adds Monte Carlo samples and one-at-a-time bound points of each
+base V_MCG point as ordinary points (source ``uncertainty.<b>.sample.<j>``); the run writes
+``uncertainty.csv`` (mean, sd, P05/P50/P95/P99 of V_MCG, share not demonstrable) and
+``uncertainty_tornado.csv``. Format: :mod:`flighttest.plan.uncertainty`; ``docs/uncertainty.md``.
+
 Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
 the file, line and field.
 """
