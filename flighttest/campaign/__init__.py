@@ -77,6 +77,13 @@ being a blank cell of ``afm.csv`` rather than an error (:mod:`flighttest.plan.af
 ``rules: cs25 | far25 | mil``, the rule set whose deviation limit and V_MCA bank become defaults
 below the campaign's own (absent: 9 m and 5 deg as before; :mod:`flighttest.plan.rules`).
 
+An optional ``uncertainty:`` section (``samples``, ``seed``, ``points`` by label, ``inputs``: a
+``normal`` / ``uniform`` / ``triangular`` distribution with bounds ``low`` and ``high`` per V_MCG
+condition key or ``crosswind``) adds Monte Carlo samples and one-at-a-time bound points of each
+base V_MCG point as ordinary points (source ``uncertainty.<b>.sample.<j>``); the run writes
+``uncertainty.csv`` (mean, sd, P05/P50/P95/P99 of V_MCG, share not demonstrable) and
+``uncertainty_tornado.csv``. Format: :mod:`flighttest.plan.uncertainty`; ``docs/uncertainty.md``.
+
 Mistakes are collected and raised together as one :class:`~flighttest.errors.InputError`, each with
 the file, line and field.
 """

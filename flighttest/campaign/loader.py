@@ -14,6 +14,7 @@ from ..aircraft import Aircraft, load_aircraft
 from ..errors import InputError, Problem
 from ..plan.rules import missing_limits, rule_defaults
 from ..plan.cards import CardsSpec
+from ..plan.uncertainty import Uncertainty, make_uncertainty
 from ..yamlfile import line_of, load_yaml, problems_from_validation, tag_problems, yaml11_hint
 from .expansion import expand, too_many_points
 from .flights import Flight, make_flights
@@ -43,6 +44,7 @@ class Campaign:
     afm: tuple[AfmCell, ...] = ()  #: the cells of the ``afm:`` tables (their points are in ``points``)
     rules: str | None = None  #: the rule set (``rules:``); None: today's defaults
     cards: CardsSpec | None = None  #: the ``cards:`` section: write build-up test cards (flighttest.plan.cards)
+    uncertainty: Uncertainty | None = None  #: the ``uncertainty:`` section (its points are in ``points``)
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -108,19 +110,24 @@ def load_campaign(path: str | Path) -> Campaign:
                                 "the campaign has none (remove 'cards' or add a vmcg point)"))
     if problems or point_problems or flight_problems:
         raise InputError(problems + point_problems + flight_problems)
+    uncertainty, sampled, uncertainty_problems = make_uncertainty(spec.uncertainty, points, rows, defaults, aircraft,
+                                                                  file, root)
+    if uncertainty_problems:
+        raise InputError(uncertainty_problems)
     return Campaign(
         path=path,
         title=spec.title,
         description=spec.description,
         aircraft_path=aircraft_path,
         aircraft=aircraft,
-        points=tuple(points + afm_points),
+        points=tuple(points + afm_points + sampled),
         campaign_sha256=file_sha256(path),
         aircraft_sha256=file_sha256(aircraft_path),
         flights=tuple(flights),
         afm=tuple(afm_cells),
         rules=spec.rules,
         cards=spec.cards,
+        uncertainty=uncertainty,
     )
 
 

@@ -37,6 +37,9 @@ class TestPoint:
     reference: dict[str, Any] | None = None  #: published values (``Reference.record()``), if given
     #: :meth:`conditions_record`, computed once (by :func:`make_points`, which needs it for the id)
     record: dict[str, Any] | None = field(default=None, repr=False, compare=False)
+    #: an uncertainty sample's base point conditions (:mod:`flighttest.plan.uncertainty`): its V_MCG
+    #: search starts at the base point's V_MCG, and it computes V_MCG only; None for every other point
+    sample_of: GroundConditions | None = None
 
     def conditions_record(self) -> dict[str, Any]:
         """The conditions with the unit in each name (SI, except angles in deg and CG in % MAC)."""

@@ -29,6 +29,7 @@ from ..evaluate import evaluate_point
 from ..errors import InputError
 from ..plan.afm import write_afm
 from ..store import MANIFEST_FORMAT, RunDirectory
+from ..plan.uncertainty_stats import write_uncertainty
 from .flights import review_flights
 from .batches import Evaluator, make_batches, run_batch, stored_or_failed
 from .executors import Executor, LocalExecutor
@@ -184,6 +185,7 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
     run.write_results(ordered)
     review_flights(campaign, run, resume=resume)
     write_afm(campaign.afm, ordered, run.path)  # afm.csv: the AFM tables' cells
+    write_uncertainty(campaign.uncertainty, run, ordered)
     merging = None
     if rerun:
         from ..rerunlog import merge_parts
