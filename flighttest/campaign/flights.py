@@ -79,6 +79,9 @@ def make_flights(specs: list[FlightSpec], data: dict, root: yaml.Node | None, fi
             problems.append(Problem(file, line_of(root, origin) or line, ".".join(map(str, origin)), message))
 
         path = folder / spec.file
+        if not path.is_file():
+            problem("file", f"measured-run file not found (or not a regular file): {str(path)!r}")
+            continue
         try:
             run = read_measured(path, file=str(path))
         except InputError as exc:

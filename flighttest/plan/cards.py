@@ -127,6 +127,7 @@ _FIELDS = {
     "wind_from_deg": ("wind_from", math.radians), "rolling_friction": ("rolling_friction", float),
     "nose_wheel": ("nose_wheel", str), "rotation_speed_mps": ("rotation_speed", float),
     "deviation_limit_m": ("deviation_limit", float), "deviation_at": ("deviation_at", str),
+    "balance_method": ("balance_method", str),
     "integration_step_s": ("integration_step", float), "rudder_input": ("rudder_input", str),
     "rudder_rate_deg_s": ("rudder_rate", math.radians), "elevator_law": ("elevator_law", str),
     "aileron_law": ("aileron_law", str), "engine_failure": ("engine_failure", str),

@@ -27,6 +27,15 @@ AIRCRAFT = sorted((ROOT / "campaigns" / "aircraft").glob("*.yaml"))
 #: A point each example aircraft can compute, for the campaign that checks it.
 POINT = {"b747-100.yaml": "{kind: vmca, weight: 500000 lb}", "huang2011-4eng.yaml": "{kind: vmcg, weight: 54 t}",
          "twinjet.yaml": "{kind: vmcg, weight: 70 t}"}
+
+
+def _point(source: Path) -> str:
+    """A point of the aircraft file ``source``: its own in :data:`POINT`, else V_MCG at its reference mass."""
+    if source.name in POINT:
+        return POINT[source.name]
+    return f"{{kind: vmcg, weight: {yaml.safe_load(source.read_text())['mass']['reference_mass']}}}"
+
+
 SETTINGS = settings(max_examples=1000, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
@@ -101,5 +110,5 @@ def test_a_mutated_aircraft_is_valid_or_located(data):
         (Path(tmp) / source.name).write_text(text, encoding="utf-8")
         campaign = Path(tmp) / "campaign.yaml"
         campaign.write_text(f"format: flighttest-campaign/1\ntitle: fuzz\naircraft: {source.name}\n"
-                            f"points:\n  - {POINT[source.name]}\n", encoding="utf-8")
+                            f"points:\n  - {_point(source)}\n", encoding="utf-8")
         _check(campaign)
