@@ -21,7 +21,7 @@ from ..errors import InputError
 from ..plan.rules import RuleSet, stored_rule_set
 from ..store import read_record, read_run
 from ..units import FOOT, KNOT, POUND
-from . import afm, configurations, flights, provenance, vmca, vmcg
+from . import afm, configurations, flights, provenance, uncertainty, vmca, vmcg
 from .conditions import condition_columns, conditions_section, in_unit
 
 __all__ = ["build_context", "damaged_record"]
@@ -92,7 +92,8 @@ def build_context(out_dir: str | Path) -> dict:
         Keys: ``title``, ``aircraft``, ``cover``, ``criteria``, ``technique``, ``conditions``, ``table1``,
         ``details``, ``details_left_out``, ``matrix``, ``vmca``, ``configurations`` (None with one
         configuration), ``failed``, ``flights`` (None without flown cuts), ``afm`` (None without AFM
-        tables), ``manifest``. Speeds in
+        tables), ``uncertainty`` (None without an uncertainty section; its sample and bound points are
+        left out of the other keys), ``manifest``. Speeds in
         knots are calibrated airspeeds (KCAS) unless a key says ``ktas``.
 
     Raises
@@ -102,7 +103,10 @@ def build_context(out_dir: str | Path) -> dict:
     """
     out = Path(out_dir)
     records, manifest = read_run(out)
-    return _context(records, manifest, out)
+    generated = uncertainty.generated_ids(out)
+    context = _context([r for r in records if r["point_id"] not in generated], manifest, out)
+    context["uncertainty"] = uncertainty.uncertainty(out, records)
+    return context
 
 
 def damaged_record(out_dir: str | Path, templates: Path | None = None) -> tuple[Path, Exception] | None:

@@ -25,6 +25,7 @@ from .context import build_context
 from .figures import figure_matrix, figure_search, figure_vmcg_point, to_svg
 from .figures_afm import figure_afm
 from .figures_flights import figure_buildup, figure_flight
+from .figures_uncertainty import figure_histogram, figure_tornado
 from .figures_vmca import figure_vmca
 
 __all__ = ["render_report", "render_html", "make_figures", "write_pdf", "template_loader", "shipped_templates",
@@ -138,6 +139,10 @@ def make_figures(context: dict) -> dict:
         "flights": {c["flight_id"]: to_svg(figure_flight(c), c["flight_id"])
                     for c in (context["flights"] or {}).get("cuts", []) if c["status"] == "ok"},
         "buildups": [to_svg(figure_buildup(g), f"buildup-{i}") for i, g in enumerate((context["flights"] or {}).get("groups", []))],
+        "uncertainty_hist": {b["point_id"]: to_svg(figure_histogram(b), f"uq-hist-{b['point_id']}")
+                             for u in context.get("uncertainty") or [] for b in u["bases"]},
+        "uncertainty_tornado": {b["point_id"]: to_svg(figure_tornado(b), f"uq-tornado-{b['point_id']}")
+                                for u in context.get("uncertainty") or [] for b in u["bases"]},
         "afm": [to_svg(figure_afm(e["tables"]), f"afm-{i}") for i, e in enumerate(context.get("afm") or [])],
     }
 
@@ -161,6 +166,8 @@ def render_html(context: dict, figures: dict, templates: str | Path | None = Non
         "vmca": [Markup(v) for v in figures["vmca"]],
         "flights": {k: Markup(v) for k, v in figures["flights"].items()},
         "buildups": [Markup(v) for v in figures["buildups"]],
+        "uncertainty_hist": {k: Markup(v) for k, v in figures["uncertainty_hist"].items()},
+        "uncertainty_tornado": {k: Markup(v) for k, v in figures["uncertainty_tornado"].items()},
         "afm": [Markup(v) for v in figures.get("afm", [])],
     }
     return _environment(_folder(templates)).get_template("report.html.j2").render(**context, figures=safe)
@@ -228,6 +235,8 @@ def render_report(out_dir: str | Path, pdf: bool = True, templates: str | Path |
     named.update({f"vmca-{i}": svg for i, svg in enumerate(figures["vmca"])})
     named.update({k: svg for k, svg in figures["flights"].items()})
     named.update({f"buildup-{i}": svg for i, svg in enumerate(figures["buildups"])})
+    named.update({f"uncertainty-histogram-{k}": svg for k, svg in figures["uncertainty_hist"].items()})
+    named.update({f"uncertainty-tornado-{k}": svg for k, svg in figures["uncertainty_tornado"].items()})
     named.update({f"afm-{i}": svg for i, svg in enumerate(figures["afm"])})
     for name, svg in named.items():
         path = figure_dir / f"{name}.svg"

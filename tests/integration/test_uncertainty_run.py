@@ -44,3 +44,22 @@ def test_same_seed_same_bytes_whatever_the_jobs(tmp_path):
                          progress_stream=open("/dev/null", "w"))
     assert not again.computed and len(again.reused) == 11
     assert (tmp_path / "one" / "uncertainty.csv").read_bytes() == (tmp_path / "two" / "uncertainty.csv").read_bytes()
+
+
+def test_the_report_shows_the_distribution_and_leaves_the_samples_out_of_the_other_chapters(tmp_path):
+    from flighttest.report.context import build_context
+    from flighttest.report.render import render_report
+
+    path = tmp_path / "u.yaml"
+    path.write_text(CAMPAIGN)
+    campaign = load_campaign(path)
+    run_campaign(campaign, tmp_path / "run", LocalExecutor(1), progress_stream=open("/dev/null", "w"))
+    context = build_context(tmp_path / "run")
+    assert context["conditions"]["vmcg"]["n_points"] == 1  # the base point only
+    (u,) = context["uncertainty"]
+    (base,) = u["bases"]
+    assert len(base["vmcg_kt"]) + base["n_not_demonstrable"] == 6
+    assert base["tornado"][0]["swing_kt"] >= base["tornado"][-1]["swing_kt"]  # widest first
+    html = render_report(tmp_path / "run", pdf=False)["html"].read_text()
+    assert "Uncertainty of the prediction" in html and "P05 / P50 / P95 / P99" in html
+    assert (tmp_path / "run" / "figures" / f"uncertainty-tornado-{base['point_id']}.svg").is_file()

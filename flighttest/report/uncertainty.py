@@ -1,0 +1,80 @@
+"""The report's uncertainty chapter, as plain data: per base point the V_MCG distribution of its
+samples and the one-at-a-time sensitivity (tornado), from ``uncertainty.json``,
+``uncertainty.csv``, ``uncertainty_tornado.csv`` and the samples' records (:mod:`flighttest.plan.uncertainty`).
+
+The sample and bound points are ordinary points of the run; the other chapters leave them out
+(:func:`generated_ids`), this one shows them as distributions. Nothing is recomputed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from ..units import KNOT
+
+__all__ = ["generated_ids", "uncertainty"]
+
+
+def _plan(out: Path) -> dict | None:
+    try:
+        plan = json.loads((out / "uncertainty.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return plan if isinstance(plan, dict) and isinstance(plan.get("bases"), list) else None
+
+
+def generated_ids(out: Path) -> set[str]:
+    """Ids of the points the uncertainty section generated (samples and tornado bounds)."""
+    plan = _plan(out)
+    if plan is None:
+        return set()
+    ids = set()
+    for base in plan["bases"]:
+        ids.update(base.get("sample_ids") or [])
+        for pair in (base.get("tornado") or {}).values():
+            ids.update(pair)
+    return ids
+
+
+def _csv(path: Path) -> list[dict]:
+    import pandas as pd
+
+    try:
+        frame = pd.read_csv(path)
+    except (OSError, ValueError):
+        return []
+    return [{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in row.items()}
+            for row in frame.to_dict("records")]
+
+
+def uncertainty(out: Path, records: list[dict]) -> list[dict] | None:
+    """Per base point: ``label``, ``summary`` (its ``uncertainty.csv`` row), ``vmcg_kt`` (the
+    demonstrable samples' V_MCG, KCAS), ``n_not_demonstrable``, ``tornado`` (its rows, widest swing
+    first, with ``swing_kt``) and ``inputs``; None without an uncertainty section."""
+    plan = _plan(out)
+    if plan is None:
+        return None
+    by_id = {r["point_id"]: r for r in records}
+    summaries = {row["point_id"]: row for row in _csv(out / "uncertainty.csv")}
+    tornado = _csv(out / "uncertainty_tornado.csv")
+    bases = []
+    for base in plan["bases"]:
+        speeds, not_demonstrable = [], 0
+        for i in base.get("sample_ids") or []:
+            vmcg = (by_id.get(i) or {}).get("vmcg") or {}
+            if vmcg.get("status") == "ok" and vmcg.get("V_mcg") is not None:
+                speeds.append(vmcg["V_mcg"] / KNOT)
+            elif vmcg.get("status") == "not_demonstrable":
+                not_demonstrable += 1
+        rows = [dict(r) for r in tornado if r.get("point_id") == base["point_id"]]
+        for r in rows:
+            ends = [v for v in (r.get("vmcg_low_kt"), r.get("vmcg_high_kt")) if v is not None]
+            r["swing_kt"] = max(ends) - min(ends) if len(ends) == 2 else math.inf
+        rows.sort(key=lambda r: -r["swing_kt"])
+        bases.append({"point_id": base["point_id"], "label": base.get("label") or base["point_id"],
+                      "summary": summaries.get(base["point_id"], {}), "vmcg_kt": speeds,
+                      "n_not_demonstrable": not_demonstrable, "tornado": rows})
+    return [{"samples": plan.get("samples"), "seed": plan.get("seed"), "inputs": plan.get("inputs") or [],
+             "bases": bases}] if bases else None
