@@ -133,7 +133,7 @@ def to_si(value: str | float | int, dimension: str) -> float:
     return _to_si.__wrapped__(value, dimension)
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=4096, typed=True)  # typed: True is not 1 (a bool is refused, 1 is a ratio)
 def _to_si(value: str | float | int, dimension: str) -> float:
     """:func:`to_si`, cached."""
     unit, example = DIMENSIONS[dimension]

@@ -52,11 +52,14 @@ def rerun_binary() -> str:
 
 
 def viewer_command(rrd: Path, *, web: bool = False, binary: str = "rerun") -> list[str]:
-    """Command line that opens ``rrd`` in the viewer (``web``: serves the web viewer), bound to 127.0.0.1."""
+    """Command line that opens ``rrd`` in the viewer (``web``: serves the web viewer), bound to 127.0.0.1,
+    with the run's layout ``timehistories.rbl`` beside it when there is one (the web viewer does not
+    apply the blueprint stored inside a recording)."""
     command = [binary, "--bind", BIND, "--port", "auto"]
     if web:
         command += ["--serve-web", "--web-viewer-port", "0"]
-    return command + [str(rrd)]
+    layout = Path(rrd).with_suffix(".rbl")
+    return command + [str(rrd)] + ([str(layout)] if layout.is_file() else [])
 
 
 def has_display(environ=None) -> bool:

@@ -50,7 +50,8 @@ def _log_failed(sink: Sink, record: dict) -> None:
 
 
 def merge_parts(out_dir: str | Path, run_id: str) -> Path:
-    """Write ``OUT/timehistories.rrd``: every point of the run, its V_MCA sweeps and the blueprint.
+    """Write ``OUT/timehistories.rrd``: every point of the run, its V_MCA sweeps and the blueprint
+    (also written alone, ``OUT/timehistories.rbl``, for the viewer to open beside the recording).
 
     The point records ``OUT/points/<point_id>.json`` say what goes in: each V_MCG record names the
     part that holds its runs' histories (``rerun_part``), so a point computed again on
@@ -119,12 +120,20 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
             empty.text_document("/summary", "No point of this run was logged.", markdown=False)
             empty.send(sink)
         labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records} | flight_labels
-        rec.send_blueprint(default_blueprint(sink.entities, labels), make_active=False, make_default=True)
+        blueprint = default_blueprint(sink.entities, labels)
+        rec.send_blueprint(blueprint, make_active=False, make_default=True)
+        # and as a file of its own: the web viewer applies a blueprint it is given, not the one inside a
+        # recording it loads (rerun-sdk 0.41); ``flighttest view`` opens both
+        layout = out_dir / "timehistories.rbl"
+        layout_tmp = layout.with_name(layout.name + ".tmp")
+        blueprint.save(APPLICATION_ID, str(layout_tmp))
     except BaseException:
         rec.disconnect()
         tmp.unlink(missing_ok=True)
+        (out_dir / "timehistories.rbl.tmp").unlink(missing_ok=True)
         raise
     rec.flush()
     rec.disconnect()
     os.replace(tmp, final)
+    os.replace(layout_tmp, layout)
     return final
