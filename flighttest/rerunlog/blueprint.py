@@ -124,7 +124,8 @@ def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | N
             rrb.TextLogView(name="V_MCA points", contents=[f"+ {g}/log" for g in groups]),
             row_shares=[2, 2, 1], name="V_MCA",
         ))
-    flights = sorted({f"/flights/{m.group(1)}" for p in paths if (m := _FLIGHT.match(p))})
+    flights = sorted({f"/flights/{m.group(1)}" for p in paths if (m := _FLIGHT.match(p))},
+                     key=lambda prefix: (_natural_key(labels.get(prefix) or prefix), prefix))
     tabs += [_flight_tab(prefix, labels.get(prefix) or prefix, paths) for prefix in flights[:MAX_POINT_TABS]]
     builds = sorted({f"/flight_groups/{m.group(1)}" for p in paths if (m := _GROUP.match(p))})
     tabs += [_group_tab(prefix, labels.get(prefix) or prefix) for prefix in builds]

@@ -3,8 +3,9 @@
 Logged from the run directory alone (``OUT/flights/``, ``OUT/flight_groups.json``):
 
 ``/flights/<flight_id>/predicted/<signal>`` and ``/flights/<flight_id>/measured/<signal>``
-    On ``sim_time`` (time since the engine cut, so both start at the cut): ``deviation_m`` (CG,
-    right positive; the prediction with the +- limit lines), ``heading_deg`` (heading; the
+    On ``sim_time`` (time since the engine cut, so both start at the cut; the prediction over the
+    record's span): ``deviation_m`` (CG, right positive, the measurement from its pre-cut track as
+    the reduction reads it; the prediction with the +- limit lines), ``heading_deg`` (heading; the
     prediction with track and path sideslip), ``controls_deg`` (rudder and, when measured,
     aileron), ``thrust_kN`` (when measured). The prediction in the run colors of the points, the
     measurement in :data:`MEASURED` and wider, so that it reads over the prediction.
@@ -87,8 +88,10 @@ def _log_flight(sink: Sink, out_dir: Path, record: dict, limit: float) -> None:
     m = pd.read_parquet(folder / f"{record['flight_id']}.measured.parquet")
     batch = Batch(SIM_TIME, duration=m["time_s"].to_numpy())
     wide = [3.0]
-    batch.scalars(f"{prefix}/measured/deviation_m", m["lateral_deviation_si"], names=["CG measured"],
-                  colors=[MEASURED], widths=wide)
+    red = record["reduction"]  # the deviation as the reduction reads it: from the pre-cut track
+    track = red.get("pre_cut_offset", 0.0) + red.get("pre_cut_drift", 0.0) * m["time_s"].to_numpy()
+    batch.scalars(f"{prefix}/measured/deviation_m", m["lateral_deviation_si"].to_numpy() - track,
+                  names=["CG measured (from the pre-cut track)"], colors=[MEASURED], widths=wide)
     batch.scalars(f"{prefix}/measured/heading_deg", m["heading_si"] * _DEG, names=["heading measured"],
                   colors=[MEASURED], widths=wide)
     controls = [c for c in ("rudder_si", "aileron_si") if c in m.columns]

@@ -3,7 +3,7 @@
 Run in the main process after the points (a cut costs two engine-failure runs, a group one V_MCG
 search and its d_max curve: milliseconds each). For each flight, ``OUT/flights/<flight_id>.json``
 holds its record, ``<flight_id>.measured.parquet`` the measured channels (SI, time from the cut)
-and ``<flight_id>.predicted.parquet`` the model's run as flown; ``--resume`` reuses a record whose
+and ``<flight_id>.predicted.parquet`` the model's run as flown, over the record's span; ``--resume`` reuses a record whose
 input hash matches. Then ``OUT/flights.csv`` (one row per flight) and ``OUT/flight_vmcg.csv`` (one
 row per group) are written. A flight the model cannot run is an ``error`` row with its message; it
 stops nothing else.
@@ -71,7 +71,10 @@ def _review(campaign: Campaign, flight: Flight, run: RunDirectory) -> dict:
                 **{f"{k}_si": v for k, v in flight.run.channels.items()},
                 **{f"thrust_{k}_si": v for k, v in flight.run.thrust.items()}}
     _write_parquet(run.path / "flights" / f"{flight.flight_id}.measured.parquet", measured)
-    _write_frame(run.path / "flights" / f"{flight.flight_id}.predicted.parquet", review.predicted.history.to_frame())
+    # the prediction over the record's span (it runs on to V_R with full rudder held: hundreds of metres off)
+    predicted_frame = review.predicted.history.to_frame()
+    predicted_frame = predicted_frame[predicted_frame["t_s"] <= float(measured["time_s"][-1])]
+    _write_frame(run.path / "flights" / f"{flight.flight_id}.predicted.parquet", predicted_frame)
     return {**base, "status": "ok", "failed_engine": review.failed_engine, "side": side,
             "conditions": conditions_record("vmcg", review.conditions), "t_pd_s": review.conditions.t_pd,
             "t_pd_source": review.t_pd_source, "v_ef_mps": review.v_ef, "reduction": review.reduction.record(),
