@@ -48,8 +48,8 @@ from ..atmosphere import cas_to_tas, tas_to_cas
 from ..conditions import INTEGRATION_STEP, GroundConditions
 from ..critical_engine import engine_for_single_case
 from ..results import EngineFailureRun, RunSummary, TimeHistory
-from .integrate import ENDED_BY, FAULTS, integrate, steady_elevator
-from .model import N_STATE, Output, State, derivatives, n_outputs
+from .integrate import ENDED_BY, FAULTS, crosswind_trim, integrate, steady_elevator
+from .model import N_STATE, Output, State, n_outputs
 from .parameters import NO_ENGINE, GroundModel, GroundParameters, GroundTables, build_model
 from .pilot import FIXED, HOLD_NOSE_LOAD
 
@@ -166,7 +166,8 @@ def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float)
 
     Before the cut the path is the centerline (25.149(e)); in a crosswind the pilot holds some
     rudder and the airplane a small heading offset, so that side force and yawing moment balance
-    with chi = 0 and r = 0. Solved by Newton's method on the compiled derivatives; the pilot keeps
+    with chi = 0 and r = 0. Solved by Newton's method on the compiled derivatives
+    (:func:`flighttest.ground.integrate.crosswind_trim`); the pilot keeps
     that rudder until he reacts to the failure (eq. 21).
 
     Returns
@@ -174,31 +175,12 @@ def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float)
     params, psi0
         The parameters with the trim rudder ``rudder_trim`` [rad], and the heading [rad].
     """
-    d_state, outputs = np.zeros(N_STATE), np.zeros(n_outputs(tables.engine_lateral.shape[0]))
-
-    def residual(z):
-        # before the cut a fixed elevator is the nose-load one it was set to (:func:`_pre_cut_elevator`)
-        trimmed = params._replace(failed_engine=NO_ENGINE, rudder_trim=z[0],
-                                  elevator_law=HOLD_NOSE_LOAD if params.elevator_law == FIXED else params.elevator_law)
-        state = np.zeros(N_STATE)
-        state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, z[1], z[0]
-        state[State.DELTA_E] = steady_elevator(state, trimmed, tables, d_state, outputs)
-        derivatives(0.0, state, False, trimmed, tables, d_state, outputs)
-        return np.array([d_state[State.CHI], d_state[State.R]])
-
-    z = np.zeros(2)
-    for _ in range(20):
-        f = residual(z)
-        J = np.empty((2, 2))
-        for j in range(2):
-            dz = np.zeros(2)
-            dz[j] = 1e-7
-            J[:, j] = (residual(z + dz) - f) / 1e-7
-        step = np.linalg.solve(J, -f)
-        z += step
-        if np.max(np.abs(step)) < 1e-12:
-            break
-    return params._replace(rudder_trim=float(z[0])), float(z[1])
+    # before the cut a fixed elevator is the nose-load one it was set to (:func:`_pre_cut_elevator`)
+    trimmed = params._replace(failed_engine=NO_ENGINE,
+                              elevator_law=HOLD_NOSE_LOAD if params.elevator_law == FIXED else params.elevator_law)
+    n_out = n_outputs(tables.engine_lateral.shape[0])
+    rudder, psi0 = crosswind_trim(trimmed, tables, V_k0, np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(n_out))
+    return params._replace(rudder_trim=float(rudder)), float(psi0)
 
 
 def _history(model: GroundModel, t, state, outputs) -> TimeHistory:
