@@ -171,7 +171,7 @@ def tire_side_force_ratio(slip, tire_slip, tire_K):
     return -ratio if slip > 0.0 else ratio
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e, params, tire_slip, tire_K):
     """Wheel loads and tire forces from the vertical, roll and pitch balances (HUANG 2011 eqs 13-18).
 

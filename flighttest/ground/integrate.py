@@ -75,7 +75,7 @@ def _lag_ramp(delta0, command, rate, travel, tau, T):
     return delta
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rk4_stages(t, h, state, reacted, params, tables, k1, k2, k3, k4, tmp, outputs_start, outputs, new_state):
     """One step of ``h`` [s] from ``state`` at ``t`` into ``new_state``, ``k1`` and ``outputs_start`` given.
 
@@ -169,7 +169,7 @@ def _state_fault(state):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _main_gear_y(state, side, params):
     """Lateral position [m] of the outermost main wheel on the ``side`` (+1 right) of the failed engine."""
     return (state[State.Y_E] - params.main_gear_arm * math.sin(state[State.PSI])
