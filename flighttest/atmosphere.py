@@ -8,6 +8,7 @@ All functions accept numpy arrays.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,10 +47,23 @@ class Atmosphere:
 
 
 def isa(altitude: float, delta_isa: float = 0.0) -> Atmosphere:
-    """ISA state at pressure altitude ``altitude`` [m] with temperature offset ``delta_isa`` [K].
+    """ISA state at pressure altitude ``altitude`` [m] with temperature offset ``delta_isa`` [K]
+    (floats or arrays).
 
-    Valid from -2 km to 20 km (ISO 2533 troposphere and lower stratosphere).
+    Valid from -2 km to 20 km (ISO 2533 troposphere and lower stratosphere). Scalar states are
+    cached: a campaign asks for the same few atmospheres for every point.
     """
+    if isinstance(altitude, (int, float)) and isinstance(delta_isa, (int, float)):
+        return _isa_scalar(float(altitude), float(delta_isa))
+    return _isa(altitude, delta_isa)
+
+
+@functools.lru_cache(maxsize=4096)
+def _isa_scalar(altitude: float, delta_isa: float) -> Atmosphere:
+    return _isa(altitude, delta_isa)
+
+
+def _isa(altitude, delta_isa) -> Atmosphere:
     h = np.asarray(altitude, dtype=float)
     if np.any(h < -2000.0) or np.any(h > 20000.0):
         raise ValueError(f"pressure altitude {altitude} m outside the ISA range -2000..20000 m")
