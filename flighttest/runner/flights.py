@@ -19,6 +19,7 @@ import numpy as np
 
 from ..columns import conditions_record
 from ..store import atomic_write, jsonable
+from ..units import KNOT
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -40,11 +41,8 @@ GROUP_COLUMNS = ("group", "cuts", "failed_engine", "v_ef_low_mps", "v_ef_high_mp
                  "vmcg_corrected_kt", "vmcg_predicted_mps", "vmcg_predicted_kt", "vmcg_predicted_status",
                  "standard_t_pd_s", "weight_kg", "deviation_limit_m")
 
-_KNOT = 1852.0 / 3600.0
-
-
 def _kt(v):
-    return None if v is None else v / _KNOT
+    return None if v is None else v / KNOT
 
 
 def _peak_heading(history, t_until, side) -> float:
