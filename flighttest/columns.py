@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Literal
 
 from .atmosphere import isa
-from .units import FOOT, KNOT
+from .units import FOOT, KNOT, in_unit
 
 __all__ = ["Column", "COLUMNS", "CONDITIONS", "RESULT_COLUMNS", "column", "conditions_record", "result_row",
            "display", "format_value", "vmcg_below_floor", "ALWAYS"]
@@ -68,7 +68,7 @@ def _deg(x: float | None) -> float | None:
 
 
 def _kt(x: float | None) -> float | None:
-    return None if x is None else x / KNOT
+    return in_unit(x, KNOT)
 
 
 def _peak(key: str, convert: Callable = _same) -> Callable[[dict], Any]:

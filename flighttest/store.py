@@ -32,7 +32,7 @@ import pandas as pd
 from .errors import InputError
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
 
-__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "read_run", "read_record", "results_frame", "jsonable"]
+__all__ = ["RunDirectory", "RESULT_COLUMNS", "atomic_write", "atomic_parquet", "read_run", "read_record", "results_frame", "jsonable"]
 
 MANIFEST = "manifest.json"
 #: The ``format`` of a flighttest manifest: what makes a folder recognisably a run directory.
@@ -83,7 +83,8 @@ def atomic_write(path: Path, data: bytes | str) -> None:
     _atomic(Path(path), lambda tmp: Path(tmp).write_bytes(payload))
 
 
-def _atomic_parquet(frame: pd.DataFrame, path: Path) -> None:
+def atomic_parquet(frame: pd.DataFrame, path: Path) -> None:
+    """Write ``frame`` to ``path`` as Parquet, atomically (:func:`atomic_write`)."""
     _atomic(path, lambda tmp: frame.to_parquet(tmp, index=False))
 
 
@@ -157,7 +158,7 @@ class RunDirectory:
     def write_point(self, record: dict, history: pd.DataFrame | None = None) -> None:
         """Store one finished point: its history (if any) first, then its record."""
         if history is not None:
-            _atomic_parquet(history, self.history_path(record["point_id"]))
+            atomic_parquet(history, self.history_path(record["point_id"]))
         text = json.dumps(jsonable(record), indent=1, allow_nan=False) + "\n"
         atomic_write(self.point_path(record["point_id"]), text)
 
@@ -184,7 +185,7 @@ class RunDirectory:
         """Write results.csv and results.parquet from the point records; return the table."""
         frame = results_frame(records)
         atomic_write(self.path / "results.csv", frame.to_csv(index=False, lineterminator="\n"))
-        _atomic_parquet(frame, self.path / "results.parquet")
+        atomic_parquet(frame, self.path / "results.parquet")
         return frame
 
     def read_manifest(self) -> dict | None:

@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     import pint
 
-__all__ = ["DIMENSIONS", "FOOT", "KNOT", "POUND", "UnitError", "registry", "to_si", "from_si"]
+__all__ = ["DIMENSIONS", "FOOT", "KNOT", "POUND", "UnitError", "registry", "to_si", "from_si", "in_unit"]
 
 KNOT = 1852.0 / 3600.0  #: one knot [m/s] (exact: 1852 m per hour)
 FOOT = 0.3048  #: one foot [m] (exact, international foot)
@@ -213,6 +213,11 @@ def _finite(x: float, example: str, label: str) -> float:
     if not math.isfinite(x):
         raise UnitError(f"expected {label} with a finite value such as '{example}', found {x}")
     return x
+
+
+def in_unit(value: float | None, unit: float) -> float | None:
+    """An SI ``value`` in multiples of ``unit`` [SI per unit], e.g. ``in_unit(V, KNOT)``; None stays None."""
+    return None if value is None else value / unit
 
 
 def from_si(value: float, unit: str) -> float:

@@ -13,7 +13,7 @@ from typing import Any, Callable
 from ..columns import COLUMNS, column, display
 
 __all__ = ["LIST_ALL_MAX", "describe", "condition_columns", "conditions_section", "conditions_row",
-           "point_conditions", "configuration", "result", "in_unit"]
+           "point_conditions", "configuration", "result"]
 
 #: Largest campaign whose points are all listed in the conditions and comparison tables.
 #: Most conditions in one per-point table (more are split into further tables).
@@ -96,8 +96,3 @@ def result(name: str, record: dict) -> Any:
     """Result column ``name`` of :mod:`flighttest.columns` read from a point record (the value
     results.csv holds)."""
     return column(name).of_record(record)
-
-
-def in_unit(value: float | None, unit: float) -> float | None:
-    """An SI ``value`` in multiples of ``unit`` [SI per unit], e.g. ``in_unit(V, KNOT)``; None stays None."""
-    return None if value is None else value / unit

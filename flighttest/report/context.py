@@ -20,9 +20,9 @@ from ..constants import DEVIATION_LIMIT, G0, VMC_TO_VSR_LIMIT
 from ..errors import InputError
 from ..plan.rules import RuleSet, stored_rule_set
 from ..store import read_record, read_run
-from ..units import FOOT, KNOT, POUND
+from ..units import FOOT, KNOT, POUND, in_unit
 from . import afm, configurations, flights, provenance, uncertainty, vmca, vmcg
-from .conditions import condition_columns, conditions_section, in_unit
+from .conditions import condition_columns, conditions_section
 
 __all__ = ["build_context", "damaged_record"]
 

@@ -13,7 +13,7 @@ import json
 import math
 from pathlib import Path
 
-from ..units import FOOT, KNOT
+from ..units import FOOT, KNOT, in_unit
 
 __all__ = ["flights", "agreement_band", "QUALIFICATION_SOURCE"]
 
@@ -27,10 +27,6 @@ def agreement_band(d_max_measured: float) -> float:
     """Half-width of the acceptance band of a predicted d_max [m]: 25 % of the measured maximum
     or 5 ft, whichever is wider (:data:`QUALIFICATION_SOURCE`)."""
     return max(0.25 * abs(d_max_measured), 5.0 * FOOT)
-
-
-def _kt(v):
-    return None if v is None else v / KNOT
 
 
 def _read_json(path: Path):
@@ -49,7 +45,7 @@ def _cut(record: dict, folder: Path) -> dict:
     red, pred = record["reduction"], record["predicted"]
     band = agreement_band(red["d_max"])
     row.update(
-        v_ef_kt=_kt(record["v_ef_mps"]), t_pd_s=record["t_pd_s"], t_pd_source=record["t_pd_source"],
+        v_ef_kt=in_unit(record["v_ef_mps"], KNOT), t_pd_s=record["t_pd_s"], t_pd_source=record["t_pd_source"],
         failed_engine=record["failed_engine"], side=record.get("side", 1.0),
         d_max_m=red["d_max"], d_max_predicted_m=pred["d_max"], d_max_difference_m=pred["d_max"] - red["d_max"],
         d_max_corrected_m=record["d_max_corrected_m"], band_m=band,
@@ -59,7 +55,7 @@ def _cut(record: dict, folder: Path) -> dict:
         peak_heading_predicted_deg=record.get("peak_heading_predicted_deg"),
         parallel=red["parallel"], noise_m=red["noise"],
         pre_cut_offset_m=red.get("pre_cut_offset", 0.0), pre_cut_drift_mps=red.get("pre_cut_drift", 0.0),
-        wind_kt=_kt(record["conditions"].get("wind_speed_mps")), wind_from_deg=record["conditions"].get("wind_from_deg"),
+        wind_kt=in_unit(record["conditions"].get("wind_speed_mps"), KNOT), wind_from_deg=record["conditions"].get("wind_from_deg"),
         weight_kg=record["conditions"].get("weight_kg"), deviation_limit_m=record["conditions"].get("deviation_limit_m"),
         measured_path=str(folder / f"{record['flight_id']}.measured.parquet"),
         predicted_path=str(folder / f"{record['flight_id']}.predicted.parquet"),
@@ -69,7 +65,7 @@ def _cut(record: dict, folder: Path) -> dict:
 
 def _speed(entry: dict) -> dict:
     v = entry.get("V_mcg")
-    return {"status": entry.get("status"), "vmcg_mps": v, "vmcg_kt": _kt(v)}
+    return {"status": entry.get("status"), "vmcg_mps": v, "vmcg_kt": in_unit(v, KNOT)}
 
 
 def _group(group: dict, cuts: list[dict]) -> dict:
@@ -77,7 +73,7 @@ def _group(group: dict, cuts: list[dict]) -> dict:
     members = [c for c in cuts if c["flight_id"] in group["flights"] and c["status"] == "ok"]
     return {"group": group["group"], "cuts": members, "curve": group.get("curve") or [],
             "measured": _speed(group["measured"]), "corrected": _speed(group["corrected"]),
-            "predicted": _speed(group["predicted"]), "flown_range_kt": [_kt(v) for v in group["measured"]["flown_range"]]
+            "predicted": _speed(group["predicted"]), "flown_range_kt": [in_unit(v, KNOT) for v in group["measured"]["flown_range"]]
             if group["measured"].get("flown_range") else None,
             "standard_t_pd_s": s["t_pd"], "weight_kg": s["mass"], "deviation_limit_m": s["deviation_limit"],
             "failed_engine": s["failed_engine"]}

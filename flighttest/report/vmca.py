@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections import defaultdict
 
 from ..columns import display
-from ..units import KNOT, POUND
-from .conditions import condition_columns, configuration, in_unit, result
+from ..units import KNOT, POUND, in_unit
+from .conditions import condition_columns, configuration, result
 
 __all__ = ["vmca"]
 

@@ -12,8 +12,8 @@ from pathlib import Path
 
 from ..columns import display, vmcg_below_floor
 from ..constants import DEVIATION_LIMIT
-from ..units import KNOT
-from .conditions import LIST_ALL_MAX, conditions_row, configuration, in_unit, point_conditions, result
+from ..units import KNOT, in_unit
+from .conditions import LIST_ALL_MAX, conditions_row, configuration, point_conditions, result
 
 __all__ = ["DETAIL_ALL_MAX", "DETAIL_MAX", "governing_points", "status_text", "table1", "details", "matrix"]
 

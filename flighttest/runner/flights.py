@@ -18,12 +18,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..columns import conditions_record
-from ..store import atomic_write, jsonable
-from ..units import KNOT
+from ..store import atomic_parquet, atomic_write, jsonable
+from ..units import KNOT, in_unit
 
 if TYPE_CHECKING:
-    import pandas as pd
-
     from ..campaign import Campaign
     from ..campaign.flights import Flight
     from ..store import RunDirectory
@@ -41,10 +39,6 @@ GROUP_COLUMNS = ("group", "cuts", "failed_engine", "v_ef_low_mps", "v_ef_high_mp
                  "vmcg_corrected_kt", "vmcg_predicted_mps", "vmcg_predicted_kt", "vmcg_predicted_status",
                  "standard_t_pd_s", "weight_kg", "deviation_limit_m")
 
-def _kt(v):
-    return None if v is None else v / KNOT
-
-
 def _peak_heading(history, t_until, side) -> float:
     """Largest heading change toward the failed engine [deg] up to ``t_until`` [s] (None: the run)."""
     keep = history.t <= (t_until if t_until is not None else history.t[-1])
@@ -53,6 +47,8 @@ def _peak_heading(history, t_until, side) -> float:
 
 def _review(campaign: Campaign, flight: Flight, run: RunDirectory) -> dict:
     """The record of one flight, its measured and predicted histories written beside it."""
+    import pandas as pd
+
     from ..flight.review import review_flight
 
     base = {"flight_id": flight.flight_id, "label": flight.label, "group": flight.group, "file": flight.file,
@@ -68,11 +64,11 @@ def _review(campaign: Campaign, flight: Flight, run: RunDirectory) -> dict:
     measured = {"time_s": flight.run.time - flight.t_cut,
                 **{f"{k}_si": v for k, v in flight.run.channels.items()},
                 **{f"thrust_{k}_si": v for k, v in flight.run.thrust.items()}}
-    _write_parquet(run.path / "flights" / f"{flight.flight_id}.measured.parquet", measured)
+    atomic_parquet(pd.DataFrame(measured), run.path / "flights" / f"{flight.flight_id}.measured.parquet")
     # the prediction over the record's span (it runs on to V_R with full rudder held: hundreds of metres off)
     predicted_frame = review.predicted.history.to_frame()
     predicted_frame = predicted_frame[predicted_frame["t_s"] <= float(measured["time_s"][-1])]
-    _write_frame(run.path / "flights" / f"{flight.flight_id}.predicted.parquet", predicted_frame)
+    atomic_parquet(predicted_frame, run.path / "flights" / f"{flight.flight_id}.predicted.parquet")
     return {**base, "status": "ok", "failed_engine": review.failed_engine, "side": side,
             "conditions": conditions_record("vmcg", review.conditions), "t_pd_s": review.conditions.t_pd,
             "t_pd_source": review.t_pd_source, "v_ef_mps": review.v_ef, "reduction": review.reduction.record(),
@@ -82,20 +78,6 @@ def _review(campaign: Campaign, flight: Flight, run: RunDirectory) -> dict:
             "standard_conditions": dataclasses.asdict(dataclasses.replace(
                 review.conditions, wind_speed=0.0, wind_from=0.0, t_pd=flight.standard_t_pd,
                 failed_engine=review.failed_engine))}
-
-
-def _write_parquet(path, columns: dict) -> None:
-    import pandas as pd
-
-    _write_frame(path, pd.DataFrame(columns))
-
-
-def _write_frame(path, frame: pd.DataFrame) -> None:
-    import io
-
-    buffer = io.BytesIO()
-    frame.to_parquet(buffer, index=False)
-    atomic_write(path, buffer.getvalue())
 
 
 def flight_row(record: dict) -> dict:
@@ -108,7 +90,7 @@ def flight_row(record: dict) -> dict:
     if record.get("status") != "ok":
         return row
     red, pred = record["reduction"], record["predicted"]
-    row.update(v_ef_kt=_kt(record["v_ef_mps"]), d_max_m=red["d_max"], d_max_predicted_m=pred["d_max"],
+    row.update(v_ef_kt=in_unit(record["v_ef_mps"], KNOT), d_max_m=red["d_max"], d_max_predicted_m=pred["d_max"],
                d_max_difference_m=red["d_max"] - pred["d_max"], t_parallel_s=red["t_parallel"],
                t_parallel_predicted_s=pred["t_parallel"], x_parallel_m=red["x_parallel"],
                peak_heading_deg=math.degrees(red["peak_heading"]), parallel=red["parallel"], noise_m=red["noise"])
@@ -138,9 +120,9 @@ def group_row(record: dict) -> dict:
     flown = m["flown_range"] or (None, None)
     return {"group": record["group"], "cuts": m["cuts"], "failed_engine": s["failed_engine"],
             "v_ef_low_mps": flown[0], "v_ef_high_mps": flown[1], "status_measured": m["status"],
-            "vmcg_measured_mps": m["V_mcg"], "vmcg_measured_kt": _kt(m["V_mcg"]), "status_corrected": c["status"],
-            "vmcg_corrected_mps": c["V_mcg"], "vmcg_corrected_kt": _kt(c["V_mcg"]),
-            "vmcg_predicted_mps": p["V_mcg"], "vmcg_predicted_kt": _kt(p["V_mcg"]),
+            "vmcg_measured_mps": m["V_mcg"], "vmcg_measured_kt": in_unit(m["V_mcg"], KNOT), "status_corrected": c["status"],
+            "vmcg_corrected_mps": c["V_mcg"], "vmcg_corrected_kt": in_unit(c["V_mcg"], KNOT),
+            "vmcg_predicted_mps": p["V_mcg"], "vmcg_predicted_kt": in_unit(p["V_mcg"], KNOT),
             "vmcg_predicted_status": p["status"], "standard_t_pd_s": s["t_pd"], "weight_kg": s["mass"],
             "deviation_limit_m": s["deviation_limit"]}
 
