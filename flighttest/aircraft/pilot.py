@@ -94,15 +94,20 @@ class Pilot(_Model):
     :mod:`flighttest.ground.pilot`, ``docs/method.md``, "The pilot after the return to parallel").
 
     The recovery gains are time constants of the cascade aim point -> track -> yaw rate -> rudder
-    (:func:`flighttest.ground.pilot.centerline_rudder`). Defaults: the yaw-rate loop 0.4 s, a
-    crossover near 2.5 rad/s, within the 1-3 rad/s of a pilot's inner loop in the crossover model
-    (McRuer and Jex 1967); the track loop 0.7 s, with a lead of 1.0 s, about the time m V / (K N) in
+    (:func:`flighttest.ground.pilot.centerline_rudder`). Defaults: the yaw-rate loop 0.5 s, a
+    crossover near 2 rad/s, within the 1-3 rad/s of a pilot's inner loop in the crossover model
+    (McRuer and Jex 1967); the track loop 0.8 s, with a lead of 1.0 s, about the time m V / (K N) in
     which the tires turn the path to the heading at 40-60 m/s on the example airplanes; the aim point
-    4 s ahead (160-280 m at those speeds). Of a grid (aim 3-6 s, track 0.7-1.5 s, lead 0.5-1.5 s, yaw
-    rate 0.4-0.6 s) this set keeps the runs continued to V_R nearest the centerline on the example
-    airplanes and both JSBSim transports (t_pd 0, 1, 2 s, V_EF from V_MCG to V_R: within 0.3 m of
-    the deviation at V_MCG's completed recovery toward the failed engine, and 3.5 m toward the live
-    one); the loops nest (each slower than the one inside it), which the file is checked for.
+    4 s ahead (160-280 m at those speeds). Chosen on a grid (aim 3-6 s, track 0.7-1.2 s, yaw rate
+    0.4-0.6 s) over the example airplanes and both JSBSim transports, t_pd 0-2 s, dry and wet
+    (friction factor 0.3) runways, calm and 25 kt crosswinds from either side, rudder lags 1 ms, 10 ms
+    and the file's, each run continued to V_R from V_MCG + 1, 5, 10 and 20 kt: the only set of the grid
+    with no run beyond 9 m on either side (worst 8.85 m toward the failed engine, 7.2 m toward the live
+    one, at most 6.7 m added after completed recovery). The faster 0.7 s / 0.4 s loops of issue 20's
+    first pass oscillate on a wet runway, where the tires turn the path three times slower (the twin
+    jet drifts back 9.4 m toward the failed engine after recovery); slower loops (1.0 s / 0.6 s) let a
+    fast rudder overshoot the centerline by up to 12 m after a large deviation (JSBSim A320, t_pd 1.5 s;
+    25 kt); the loops nest (each slower than the one inside it), which the file is checked for.
     """
 
     rudder_input: Literal[RUDDER_INPUTS] = DEFAULT_LAWS["rudder_input"]  #: ``step`` or ``ramp`` (at ``rudder_rate``)

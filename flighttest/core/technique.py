@@ -43,7 +43,7 @@ ELEVATOR_LAW_WORDS = {**{law: law for law in ELEVATOR_LAWS}, "hold_nose_load": "
 AILERON_LAWS = ("wings_level", "neutral")
 #: Default gains of ``track_centerline`` [s] (the aircraft file's ``pilot:`` section may set each; the
 #: choice of the values: :class:`flighttest.aircraft_technique.Pilot`).
-RECOVERY_GAINS = {"aim_time": 4.0, "track_time_constant": 0.7, "yaw_rate_time_constant": 0.4}
+RECOVERY_GAINS = {"aim_time": 4.0, "track_time_constant": 0.8, "yaw_rate_time_constant": 0.5}
 ENGINE_FAILURES = ("fuel_cut", "idle")
 #: The pilot laws of a point when neither the point nor the aircraft file's ``pilot:`` names one
 #: (HUANG 2011 eqs 21-23: full rudder as a step at t_pd, the elevator holding the nose-wheel load, wings level).

@@ -113,10 +113,21 @@ def _departure(state, params, tables):
 
 
 @njit(cache=True, inline="always")
-def _margin(outputs, params, tables):
-    """Whether the pilot's rudder command (in ``outputs``) is within (1 - SETTLED) of full rudder: control to spare."""
+def _margin(state, d_state, outputs, params, tables):
+    """Whether the rudder that would stop the yaw acceleration is within full rudder: control to spare.
+
+    That rudder is delta_r - I_z dr/dt / (q S b C_n_dr) (eq. 20, the yawing moment linear in the
+    rudder), from the ``state``, its derivative ``d_state`` and the ``outputs`` at one instant, whatever the
+    pilot's law commands there. Not a margin of 5 %: at the return to parallel the nose swings toward the
+    live engine and the tires push it back, which takes nearly full rudder to stop (0.42 of 0.44 rad on
+    the HUANG example at t_pd 2 s) on an airplane well in control.
+    """
     full = full_rudder(outputs[Output.Q], params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
-    return abs(outputs[Output.RUDDER_COMMAND]) <= (1.0 - SETTLED) * full
+    power = outputs[Output.Q] * params.wing_area * params.span * params.C_n_dr
+    if power == 0.0:
+        return False
+    hold = state[State.DELTA_R] - params.yaw_inertia * d_state[State.R] / power
+    return abs(hold) <= full
 
 
 @njit(cache=True, inline="always")
@@ -158,8 +169,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
     t1 (the pilot's phase 2, :mod:`flighttest.ground.pilot`) is the first step start at or after the
     settling time at which neither the path nor the yaw rate points toward the failed engine. Recovery
     is completed at t1 with ``hold_full_rudder``; with ``track_centerline`` at the first return of the
-    path to parallel at or after t1 and the settling time with the rudder command within (1 - SETTLED)
-    of full rudder. A liftoff after the path was parallel, or with a path that never pointed toward the
+    path to parallel at or after t1 and the settling time with control to spare (:func:`_margin`). A liftoff after the path was parallel, or with a path that never pointed toward the
     failed engine, completes it too (:mod:`flighttest.ground.simulate`).
 
     Returns
@@ -243,7 +253,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
         if forced < 0.0 or (h_now <= 0.0 and phase == FULL_RUDDER and t >= t_one and side != 0.0):
             t_takeover, phase = t, RECOVERY
             derivatives(t, state, phase, params, tables, k1, outputs_start)
-            if not track or (crossed and t >= t_settled and _margin(outputs_start, params, tables)):
+            if not track or (crossed and t >= t_settled and _margin(state, k1, outputs_start, params, tables)):
                 t_recovered = t
                 if not to_rotation:
                     ended = 0
@@ -309,7 +319,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
                         d_max, t_dmax, x_dmax = y_ev, t_ev, tmp[State.X_E]
                     d_gear, l_max, l_gear = max(d_gear, g_f), max(l_max, -y_ev), max(l_gear, g_l)
                     # parallel again after t1 and the settling, with rudder to spare
-                    if track and t_takeover >= 0.0 and t_ev >= t_settled and _margin(outputs_start, params, tables):
+                    if track and t_takeover >= 0.0 and t_ev >= t_settled and _margin(state, k1, outputs_start, params, tables):
                         t_recovered = t_ev
                         if not to_rotation:
                             for j in range(N_STATE):

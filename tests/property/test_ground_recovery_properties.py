@@ -26,15 +26,10 @@ AIRCRAFT = {
 }
 
 
-#: Found by the random search in CI (2026-12-25) and not yet fixed: on the slippery runway (factor 0.3) the twin
-#: jet's V_MCG + 1 kt exceeds the limit at t_pd 0 (a failing run just above the reported V_MCG: the search's
-#: answer is not robust there), and at t_pd 1 s the run continued after completed recovery drifts back 9.17 m
-#: toward the failed engine before V_R (the recovery pilot on a wet runway).
-_WET_TWIN_GAP = "known gap (issue 20): the twin jet on a runway of friction factor 0.3"
-
-
 @pytest.mark.slow
-# derandomized: the same examples on every run (CI is not a random search; the gaps it found are listed below)
+# derandomized: the same examples on every run (CI is not a random search). The last two examples are the
+# counterexamples a random search found before completed recovery needed control to spare and the loops were
+# slowed (the twin jet on a wet runway: a failing run at V_MCG + 1 kt at t_pd 0, a 9.17 m drift at t_pd 1 s)
 @settings(max_examples=40, deadline=None, derandomize=True)
 @given(which=st.sampled_from(sorted(AIRCRAFT)), t_pd=st.one_of(st.floats(0.0, 0.3), st.floats(0.3, 2.0)),
        lag=st.one_of(st.none(), st.floats(0.001, 0.01)), crosswind_kt=st.floats(-25.0, 25.0),
@@ -42,8 +37,8 @@ _WET_TWIN_GAP = "known gap (issue 20): the twin jet on a runway of friction fact
 @example(which="example", t_pd=0.0, lag=None, crosswind_kt=0.0, runway=1.0)
 @example(which="twinjet-example", t_pd=0.0, lag=0.001, crosswind_kt=25.0, runway=0.3)
 @example(which="twinjet", t_pd=0.3, lag=0.01, crosswind_kt=-25.0, runway=0.3)
-@example(which="twinjet", t_pd=0.0, lag=None, crosswind_kt=0.0, runway=0.3).xfail(reason=_WET_TWIN_GAP)
-@example(which="twinjet", t_pd=1.0, lag=None, crosswind_kt=0.0, runway=0.3).xfail(reason=_WET_TWIN_GAP)
+@example(which="twinjet", t_pd=0.0, lag=None, crosswind_kt=0.0, runway=0.3)
+@example(which="twinjet", t_pd=1.0, lag=None, crosswind_kt=0.0, runway=0.3)
 def test_continued_runs_just_above_vmcg_stay_within_the_limit_on_both_sides(which, t_pd, lag, crosswind_kt, runway):
     aircraft, mass, engine = AIRCRAFT[which]
     point = GroundConditions(mass=mass, cg=0.25, t_pd=t_pd, failed_engine=engine, rudder_time_constant=lag,

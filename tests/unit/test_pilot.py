@@ -98,14 +98,14 @@ def test_pedal_force_limits_full_rudder_at_the_current_dynamic_pressure(aircraft
 
 
 def test_centerline_rudder_by_hand(aircraft):
-    # Gains aim 4 s, track 0.7 s, yaw rate 0.4 s; I_z 2.6e6 kg m^2, C_n_dr -0.1874/rad; chi_p the track the
+    # Gains aim 4 s, track 0.8 s, yaw rate 0.5 s; I_z 2.6e6 kg m^2, C_n_dr -0.1874/rad; chi_p the track the
     # path is turning to.
     p = params_for(aircraft, "right_outboard")
-    assert (p.aim_time, p.track_time_constant, p.yaw_rate_time_constant) == (4.0, 0.7, 0.4)
+    assert (p.aim_time, p.track_time_constant, p.yaw_rate_time_constant) == (4.0, 0.8, 0.5)
     y, V, chi_p, r, qSb, N_other = 8.0, 50.0, -0.03, -0.05, 5e7, -2e5
     chi_c = -math.atan(8.0 / 200.0)
-    r_c = (chi_c - chi_p) / 0.7
-    rdot_c = (r_c - r) / 0.4
+    r_c = (chi_c - chi_p) / 0.8
+    rdot_c = (r_c - r) / 0.5
     hand = (p.yaw_inertia * rdot_c - N_other) / (qSb * p.C_n_dr)
     assert p.yaw_inertia == pytest.approx(2.6e6)
     full = math.radians(25.0)
