@@ -44,7 +44,19 @@ def test_a_row_per_point_with_both_readings_and_their_difference(records):
         else:
             assert row["difference_kt"] == pytest.approx((dynamic - static) / KNOT)
             assert row["heading_change_deg"] == pytest.approx(math.degrees(record["vmca_dynamic"]["heading_change"]))
-    assert chapter["n_ok"] == sum(r["vmca_dynamic"]["status"] == "ok" for r in records) == 3  # 50 t, 3 s fails
+    assert chapter["n_ok"] == sum(r["vmca_dynamic"]["status"] == "ok" for r in records) == 4
+
+
+def test_a_point_not_demonstrable_has_its_row_without_a_difference(tmp_path):
+    path = tmp_path / "c.yaml"  # a heading limit of 2 deg: not recovered at any speed searched
+    path.write_text(f"format: flighttest-campaign/1\ntitle: t\naircraft: {TWIN}\n"
+                    "defaults: {failed_engine: critical, configuration: flaps_5, heading_limit: 2 deg}\n"
+                    "points:\n  - {kind: vmca, weight: 65 t, t_pd: 3 s}\n")
+    c = load_campaign(path)
+    records = [point_record(p, evaluate_point(c.aircraft, p)) for p in c.points]
+    (row,) = vmca_dynamic_chapter.vmca_dynamic(records)["rows"]
+    assert row["dynamic_status"] == "not_demonstrable" and row["difference_kt"] is None
+    assert row["message"].startswith("simulated V_MCA: the failure is not recovered at the highest speed searched")
 
 
 def test_a_panel_per_weight_a_curve_per_delay_from_every_run(records):

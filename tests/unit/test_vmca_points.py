@@ -79,14 +79,26 @@ def test_the_record_and_the_columns_carry_both(evaluated):
     assert RESULT_COLUMNS[-1] == "message"
 
 
-def test_a_simulated_vmca_not_demonstrable_makes_the_point_not_demonstrable(evaluated):
-    point, ev = evaluated[1]  # 65 t, t_pd 3 s: demonstrable; at 50 t the heading passes 20 deg at every speed searched
-    assert ev.status == "ok"
+def test_a_simulated_vmca_above_the_first_top_is_found(evaluated):
+    # 50 t, t_pd 3 s: the failure is not recovered at the first top (25 m/s above the stall speed, 81.7 m/s CAS),
+    # and is from 82.5 m/s: the top is raised instead of calling the point not demonstrable
+    point, _ = evaluated[1]
     light = dataclasses.replace(point, conditions=dataclasses.replace(point.conditions, mass=50e3))
-    ev = evaluate_point(load_aircraft(TWIN), light)
+    d = evaluate_point(load_aircraft(TWIN), light).vmca_dynamic
+    first_top = max(d.V_mca_static, d.V_stall_cas) + 25.0
+    assert d.status == "ok" and d.runs[0].summary.V_cas == pytest.approx(first_top)
+    assert d.runs[0].summary.outcome != "recovered"
+    assert first_top < d.V_mca_dynamic == pytest.approx(82.49, abs=0.1)
+
+
+def test_a_simulated_vmca_not_demonstrable_makes_the_point_not_demonstrable(evaluated):
+    point, ev = evaluated[1]  # 65 t, t_pd 3 s: demonstrable; with a 2 deg heading limit not at any speed searched
+    assert ev.status == "ok"
+    strict = dataclasses.replace(point, conditions=dataclasses.replace(point.conditions, heading_limit=math.radians(2.0)))
+    ev = evaluate_point(load_aircraft(TWIN), strict)
     assert ev.vmca.status == "ok" and ev.vmca_dynamic.status == "not_demonstrable"
     assert ev.status == "not_demonstrable"
-    row = result_row(point_record(light, ev))
+    row = result_row(point_record(strict, ev))
     assert row["vmca_dynamic_kt"] is None and row["vmca_cas_kt"] is not None
     assert row["message"].startswith("simulated V_MCA: the failure is not recovered at the highest speed searched")
 

@@ -2,11 +2,12 @@
 
 The search, made robust as the V_MCG search (:mod:`flighttest.ground.search`): a run passes only when
 it is ``recovered`` (:mod:`flighttest.air.dynamic.simulate`). From ``V_top`` (the static V_MCA or the
-stall speed, whichever is higher, plus :data:`TOP_MARGIN`; within the thrust data) the speed is
-scanned downward in steps of ``scan_step`` to the first failure, and the interval between it and the
+stall speed, whichever is higher, plus :data:`TOP_MARGIN`; within the thrust data; raised by
+:data:`TOP_MARGIN` up to :data:`TOP_RAISES` times while the failure is not recovered there: a long
+reaction delay can put the simulated V_MCA far above the static one) the speed is scanned downward in steps of ``scan_step`` to the first failure, and the interval between it and the
 last pass is bisected to ``tolerance``. Every speed of the scan above the reported V_MCA was flown and
 recovered: a failure just above V_MCA could hide only inside one scan step (0.5 m/s by default), and
-the tests fly a fine grid above the reported V_MCA to check there is none. A failure at ``V_top``
+the tests fly a fine grid above the reported V_MCA to check there is none. A failure at the highest ``V_top``
 is ``not_demonstrable`` (control is not shown at any speed searched); recoveries all the way down to
 the floor (:data:`FLOOR_FRACTION` of the lower of the static V_MCA and the stall speed) give an ``ok``
 result with ``below_floor`` (V_MCA at or below it). The model holds the speed and has no stall:
@@ -34,9 +35,12 @@ from .simulate import run_air_model
 if TYPE_CHECKING:
     from ...aircraft.model import Aircraft
 
-__all__ = ["find_vmca_dynamic", "TOP_MARGIN", "FLOOR_FRACTION"]
+__all__ = ["find_vmca_dynamic", "TOP_MARGIN", "TOP_RAISES", "FLOOR_FRACTION"]
 
 TOP_MARGIN = 25.0  #: the scan starts this far above the static V_MCA or the stall speed [m/s]
+#: times the start is raised by TOP_MARGIN while the failure is not recovered there [-] (the example twin
+#: at 50 t, t_pd 3 s: not recovered at 81.7 m/s CAS, recovered from about 90 m/s)
+TOP_RAISES = 3
 FLOOR_FRACTION = 0.7  #: the scan ends at this fraction of the lower of the static V_MCA and V_S [-]
 
 
@@ -84,7 +88,9 @@ def find_vmca_dynamic(aircraft: Aircraft, conditions: AirConditions, *, toleranc
     model = build_air_model(aircraft, conditions, bank)
     V_static = static.V_mca_cas
     V_top = max(V_static or 0.0, V_s) + TOP_MARGIN
-    V_max = float(tas_to_cas(model.thrust.max_speed, atm)) if np.isfinite(model.thrust.max_speed) else math.inf
+    # (a hair inside the table's last speed: the round trip CAS -> TAS must not leave it)
+    V_max = (float(tas_to_cas(model.thrust.max_speed, atm)) * (1.0 - 1e-9) if np.isfinite(model.thrust.max_speed)
+             else math.inf)
     V_top = min(V_top, V_max)
     V_floor = FLOOR_FRACTION * min(V_static or V_s, V_s)
     runs: list[AirEngineFailureRun] = []
@@ -108,6 +114,11 @@ def find_vmca_dynamic(aircraft: Aircraft, conditions: AirConditions, *, toleranc
             reason=reason, tolerance=tolerance, below_floor=below_floor)
 
     top = fly(V_top)
+    for _ in range(TOP_RAISES):
+        if passes(top) or V_top >= V_max:
+            break
+        V_top = min(V_top + TOP_MARGIN, V_max)
+        top = fly(V_top)
     if not passes(top):
         return result("not_demonstrable", reason=f"the failure is not recovered at the highest speed searched, "
                                                  f"{V_top:.2f} m/s CAS: {top.summary.reason}")
