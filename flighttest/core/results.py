@@ -122,7 +122,8 @@ class RunSummary:
     peak_pedal_force: float | None = None
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        """The fields as a dict (every one a scalar: no deep copy, as ``asdict`` would make)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 @dataclass(frozen=True)

@@ -170,10 +170,11 @@ class RunDirectory:
         return self.histories / f"{point_id}.parquet"
 
     def write_point(self, record: dict, history: pd.DataFrame | None = None) -> None:
-        """Store one finished point: its history (if any) first, then its record."""
+        """Store one finished point: its history (if any) first, then its record (on one line: the
+        indented form takes Python's slow encoder, a tenth of an uncertainty sample's time)."""
         if history is not None:
             atomic_parquet(history, self.history_path(record["point_id"]))
-        text = json.dumps(jsonable(record), indent=1, allow_nan=False) + "\n"
+        text = json.dumps(jsonable(record), allow_nan=False) + "\n"
         atomic_write(self.point_path(record["point_id"]), text)
 
     def read_point(self, point_id: str) -> dict | None:

@@ -29,10 +29,11 @@ __all__ = ["Evaluator", "MAX_BATCH", "BATCHES_PER_WORKER", "point_record", "run_
 
 #: ``evaluate(aircraft, point) -> Evaluation``: the physics of one point.
 Evaluator = Callable[[Aircraft, TestPoint], Evaluation]
-#: Largest batch per kind: V_MCG points take tenths of a second, static V_MCA points microseconds, a
-#: simulated V_MCA (``vmca_dynamic``: a vmca point whose aircraft has its data) tenths of a second, V_MCL
-#: (a few roll runs) hundredths.
-MAX_BATCH = {"vmcg": 8, "vmca": 500, "vmca_dynamic": 8, "vmcl": 8}
+#: Largest batch per kind: V_MCG points take tenths of a second, an uncertainty sample (``vmcg_sample``:
+#: a hinted search, no balance or peaks) milliseconds, static V_MCA points microseconds, a simulated V_MCA
+#: (``vmca_dynamic``: a vmca point whose aircraft has its data) tenths of a second, V_MCL (a few roll
+#: runs) hundredths. A task costs about a millisecond to hand out (the aircraft travels with it).
+MAX_BATCH = {"vmcg": 8, "vmcg_sample": 250, "vmca": 500, "vmca_dynamic": 8, "vmcl": 8}
 #: Batches per worker aimed at, for load balance and a live progress bar.
 BATCHES_PER_WORKER = 8
 
@@ -143,14 +144,17 @@ def make_batches(points: Sequence[TestPoint], workers: int, batch_size: int | No
     """Consecutive points of one kind, grouped so that each worker gets several batches.
 
     ``batch_size`` fixes the size; by default it is ``ceil(n / (BATCHES_PER_WORKER * workers))``,
-    at most :data:`MAX_BATCH` of the kind. With the ``aircraft``, a vmca point that runs the simulated
-    V_MCA counts as the kind ``vmca_dynamic`` (without it, as a static one).
+    at most :data:`MAX_BATCH` of the kind. An uncertainty sample counts as the kind ``vmcg_sample``;
+    with the ``aircraft``, a vmca point that runs the simulated V_MCA as ``vmca_dynamic`` (without it,
+    as a static one).
     """
     def kind_of(point: TestPoint) -> str:
+        if point.sample_of is not None:
+            return "vmcg_sample"
         return "vmca_dynamic" if aircraft is not None and has_dynamic_data(aircraft, point) else point.kind
 
     batches: list[list[TestPoint]] = []
-    for kind in ("vmcg", "vmca", "vmca_dynamic", "vmcl"):
+    for kind in MAX_BATCH:
         of_kind = [p for p in points if kind_of(p) == kind]
         if not of_kind:
             continue

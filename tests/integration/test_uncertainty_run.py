@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from flighttest.campaign import load_campaign
-from flighttest.runner import run_campaign
+from flighttest.runner import make_batches, run_campaign
 from flighttest.runner.executors import LocalExecutor
 
 pytestmark = pytest.mark.slow  # a Monte Carlo campaign run four times
@@ -66,3 +66,20 @@ def test_the_report_shows_the_distribution_and_leaves_the_samples_out_of_the_oth
     html = render_report(tmp_path / "run", pdf=False)["html"].read_text()
     assert "Uncertainty of the prediction" in html and "P05 / P50 / P95 / P99" in html
     assert (tmp_path / "run" / "figures" / f"uncertainty-tornado-{base['point_id']}.svg").is_file()
+
+
+def test_batched_samples_give_the_same_bits_on_one_worker_and_on_two(tmp_path):
+    # the default batching: several samples per task, the tasks shared by both workers
+    path = tmp_path / "u.yaml"
+    path.write_text(CAMPAIGN.replace("samples: 6", "samples: 40"))
+    campaign = load_campaign(path)
+    samples = [p for p in campaign.points if p.sample_of is not None]
+    batches = make_batches(samples, workers=2)
+    assert len(batches) >= 4 and min(map(len, batches)) > 1
+    runs = {jobs: run_campaign(load_campaign(path), tmp_path / f"jobs{jobs}", LocalExecutor(jobs),
+                               progress_stream=open("/dev/null", "w")) for jobs in (1, 2)}
+    for name in ("results.csv", "uncertainty.csv", "uncertainty_tornado.csv"):
+        assert (tmp_path / "jobs1" / name).read_bytes() == (tmp_path / "jobs2" / name).read_bytes(), name
+    for point in samples:  # each sample's record, every run of its search included
+        one, two = (runs[jobs].run.read_point(point.point_id) for jobs in (1, 2))
+        assert one["status"] == "ok" and one["vmcg"] == two["vmcg"]
