@@ -3,9 +3,10 @@
 The campaign is ``bench_campaign.py``'s (the demo four-engine aircraft, critical engine, 5 CG
 positions x 5 pilot delays x 4 runway altitudes) over ``--points / 100`` weights from 40 t in
 steps of 2 t (default 1,000 points). It runs through :func:`flighttest.runner.run_campaign` on two
-local workers with the Rerun log on (the workers write the log's parts), then each phase of
-``flighttest run``'s after-work is timed on its own, one after the other: the Rerun merge into
-``timehistories.rrd``, the report's context (the records read), its figures, its HTML, its PDF
+local workers with the Rerun log on (the workers write the log's parts) and the merge in the
+background at low priority, as ``flighttest run`` does (its wait is shown). Then each phase of the
+after-work is timed on its own in this process, one after the other: the Rerun merge into
+``timehistories.rrd`` (again: a low-priority process on a shared machine mostly waits), the report's context (the records read), its figures, its HTML, its PDF
 (WeasyPrint). Each phase
 prints its wall and CPU time (this process and its reaped workers: the machine may be shared); the
 last line::
@@ -21,6 +22,7 @@ Target (issue 24): ratio <= 3 at 1,000 points.
 from __future__ import annotations
 
 import argparse
+import json
 import resource
 import tempfile
 import time
@@ -32,6 +34,7 @@ from flighttest.campaign import load_campaign
 from flighttest.report.context import build_context
 from flighttest.report.pdf import write_pdf
 from flighttest.report.render import make_figures, render_html
+from flighttest.rerunlog import merge_parts
 from flighttest.runner import LocalExecutor, run_campaign
 
 WEIGHTS = "    weight: {start: 40 t, stop: 58 t, step: 2 t}\n"
@@ -72,10 +75,13 @@ def main(argv=None) -> None:
         campaign = load_campaign(path)
         assert len(campaign.points) == args.points
         out = args.keep or Path(tmp) / "run"
-        # the merge runs in the background in `flighttest run`; here it waits, to be timed alone
+        # as `flighttest run` does: the merge in a background process at low priority (shown, waited for)
         outcome = phase("compute", lambda: run_campaign(campaign, out, LocalExecutor(JOBS), rerun=True,
                                                         merge_in_background=True, progress_stream=open("/dev/null", "w")))
-        merged = phase("rerun_merge", outcome.rerun_merge.result)
+        phase("background_merge_wait", outcome.rerun_merge.result)
+        # timed again in this process: on a shared machine the low-priority one waits for the others
+        run_id = json.loads((out / "manifest.json").read_text())["run_id"]
+        merged = phase("rerun_merge", lambda: merge_parts(out, run_id))
         context = phase("context", lambda: build_context(out))
         figures = phase("figures", lambda: make_figures(context))
         html = phase("html", lambda: render_html(context, figures))
