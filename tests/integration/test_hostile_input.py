@@ -327,7 +327,7 @@ def test_the_samples_of_all_measured_files_are_capped_before_they_are_read(tmp_p
     """A thousand flights of a million samples each were read for hours (10 s a file): the campaign's
     files have at most MAX_SAMPLES_IN_ALL samples in all (here 600), a file named twice counted once;
     the file that goes over is refused at the line of the sample that does, before it is read further."""
-    monkeypatch.setattr("flighttest.flight.measured.MAX_SAMPLES_IN_ALL", 600)
+    monkeypatch.setattr("flighttest.flight.table_file.MAX_SAMPLES_IN_ALL", 600)
     assert main(["check", str(_flights_campaign(tmp_path, ["a.csv", "a.csv", "b.csv"]))]) == 0
     capsys.readouterr()
     assert main(["check", str(_flights_campaign(tmp_path, ["a.csv", "a.csv", "b.csv", "c.csv"]))]) == 2
@@ -365,7 +365,7 @@ def test_a_parquet_file_that_would_expand_in_memory_is_refused_before_it_is_read
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    monkeypatch.setattr("flighttest.flight.measured.MAX_PARQUET_BYTES", 2 * 2**20)
+    monkeypatch.setattr("flighttest.flight.table_file.MAX_PARQUET_BYTES", 2 * 2**20)
     names = _CUT_HEADER.strip().split(",")
     if kind.startswith("texts"):
         table = pa.table({n: pa.array([str(i) * 2**20 for i in range(4)]) for n in names})
