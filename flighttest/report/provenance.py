@@ -156,7 +156,8 @@ def hashes(manifest: dict) -> list[dict]:
 
 def manifest_rows(data: Any, prefix: str = "") -> list[dict]:
     """The manifest flattened to key/value rows; long tables and lists (per-point hashes and
-    timings) are summarised, they stay in manifest.json."""
+    timings) are summarised, they stay in manifest.json; a float to 4 significant digits (a wall time
+    of 343.55912456700025 s is shown 343.6)."""
     if isinstance(data, dict) and len(data) > MANIFEST_ITEMS_MAX:
         return [{"key": prefix, "value": f"{len(data)} entries (see manifest.json)"}]
     if isinstance(data, list) and len(data) > MANIFEST_ITEMS_MAX:
@@ -167,4 +168,4 @@ def manifest_rows(data: Any, prefix: str = "") -> list[dict]:
         return [row for i, v in enumerate(data) for row in manifest_rows(v, f"{prefix}.{i}")]
     if isinstance(data, list):
         return [{"key": prefix, "value": " ".join(str(v) for v in data) if prefix.endswith("command") else ", ".join(str(v) for v in data)}]
-    return [{"key": prefix, "value": data}]
+    return [{"key": prefix, "value": f"{data:.4g}" if isinstance(data, float) else data}]

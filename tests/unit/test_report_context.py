@@ -211,3 +211,13 @@ def test_a_not_applicable_point_is_no_failure_and_governs_nothing():
     assert top["point_id"] == ok["point_id"] and top["n_failed"] == 0
     (alone,) = governing_points([na]).values()
     assert alone["status"] == "not_applicable"
+
+
+def test_the_manifest_shows_its_timings_without_float_noise():
+    """The reproducibility table printed 'runs.0.wall_s 343.55912456700025' and per-point timings to 17 digits."""
+    from flighttest.report.provenance import manifest_rows
+
+    rows = manifest_rows({"runs": [{"wall_s": 343.55912456700025, "timings_s": {"vmcg-1": 0.02907335000054445},
+                                    "workers": 1}]})
+    assert {r["key"]: r["value"] for r in rows} == {"runs.0.wall_s": "343.6", "runs.0.timings_s.vmcg-1": "0.02907",
+                                                     "runs.0.workers": 1}
