@@ -175,6 +175,8 @@ def records_context(records: list[dict], manifest: dict, out: Path) -> dict:
             "status_counts": dict(sorted(Counter(r["status"] for r in records).items())),
             "run_dir": str(out.resolve()),
             "governing": cover_chapter.governing_result(criteria["vef_min_mps"], criteria["vef_min_label"], flights),
+            "governing_air": cover_chapter.governing_air(records),
+            "not_demonstrated": cover_chapter.not_demonstrated(records),
         },
         "criteria": criteria,
         "technique": _technique(vmcg_records),

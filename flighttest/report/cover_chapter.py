@@ -10,6 +10,12 @@ and each flown build-up's flight-test V_MCG corrected to its standard conditions
 corrected value exists). 25.107(a)(1) keeps V_EF at or above V_MCG, so where prediction and flight test
 differ the higher one governs. The flight-test V_MCG as measured is at the as-flown conditions, not
 the standard ones; the cover shows it beside the others but it does not govern.
+
+The governing V_MCA and V_MCL are the highest of the campaign's points: for a V_MCA point the higher of
+its static balance and its simulated sudden failure (the pilot's delay included), as V2 may not be lower
+than 1.10 V_MCA (25.107(b)(2)) and V_REF not lower than V_MCL (25.125(b)(2)(ii)(B)). A point that is
+not demonstrable (its minimum control speed above every speed searched, or none at all) is named under
+the result: the governing value is then no bound for its conditions.
 """
 
 from __future__ import annotations
@@ -21,8 +27,9 @@ from typing import Any
 from ..core.constants import DEVIATION_LIMIT
 from ..plan.rules import RuleSet
 from ..units import FOOT, KNOT, in_unit
+from .conditions_chapter import result
 
-__all__ = ["deviation_limits", "governing_result", "limit_text"]
+__all__ = ["deviation_limits", "governing_air", "governing_result", "limit_text", "not_demonstrated"]
 
 #: How close a limit must be to a whole number of feet or metres to be read as set in that unit [-].
 _WHOLE = 1e-6
@@ -122,3 +129,40 @@ def governing_result(vef_min_mps: float | None, governing_label: str | None, fli
     for c in candidates:
         c["is_governing"] = c is top
     return {**top, "candidates": candidates, "n_compared": len(eligible)}
+
+
+def _air_values(record: dict) -> list[tuple[float, str]]:
+    """A V_MCA or V_MCL point's solved values [m/s CAS], each with how it was found."""
+    if record["kind"] == "vmcl":
+        d = record.get("vmcl") or {}
+        return [(d["V_mcl"], "static balance in the landing configuration")] \
+            if d.get("status") == "ok" and d.get("V_mcl") is not None else []
+    static, dynamic = record.get("vmca") or {}, record.get("vmca_dynamic") or {}
+    values = []
+    if static.get("status") == "ok" and static.get("V_mca_cas") is not None:
+        values.append((static["V_mca_cas"], "static balance"))
+    if dynamic.get("status") == "ok" and dynamic.get("V_mca_dynamic") is not None:
+        values.append((dynamic["V_mca_dynamic"], f"simulated sudden failure, t_pd {dynamic.get('t_pd', 0.0):g} s"))
+    return values
+
+
+def governing_air(records: list[dict]) -> list[dict]:
+    """The governing V_MCA and V_MCL of the campaign's points, each present kind one dict: ``kind``
+    (``vmca``, ``vmcl``), ``v_mps``, ``v_kt``, ``how`` (the method that gave it), ``where`` (the point's
+    label) and ``n_points`` (the points of the kind)."""
+    out = []
+    for kind in ("vmca", "vmcl"):
+        points = [r for r in records if r["kind"] == kind]
+        found = [(v, how, r.get("label") or r["point_id"]) for r in points for v, how in _air_values(r)]
+        if not found:
+            continue
+        v, how, where = max(found, key=lambda f: f[0])
+        out.append({"kind": kind, "v_mps": v, "v_kt": in_unit(v, KNOT), "how": how, "where": where,
+                    "n_points": len(points)})
+    return out
+
+
+def not_demonstrated(records: list[dict]) -> list[dict]:
+    """The points that are not demonstrable, campaign order: ``kind``, ``where`` (label) and ``reason``."""
+    return [{"kind": r["kind"], "where": r.get("label") or r["point_id"], "reason": result("message", r) or ""}
+            for r in records if r["status"] == "not_demonstrable"]

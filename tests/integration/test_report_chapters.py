@@ -192,3 +192,14 @@ def test_the_cover_headlines_the_higher_of_prediction_and_flight_test():
     assert (alone["kind"], alone["n_compared"]) == ("predicted", 1)
     assert governing_result(None, None, {"groups": [{"group": "g", "corrected": {}, "measured": {"vmcg_mps": 50.0}}]})[
         "kind"] == "measured_only"
+
+
+@pytest.mark.slow
+def test_the_cover_states_the_governing_vmca_and_the_points_not_demonstrable(tmp_path):
+    """The V_MCA example's cover had no result box; Table 1's did not say that t_pd 2.5 s is not demonstrable."""
+    html = render_report(fx.huang_table1_run(tmp_path / "huang"), pdf=False)["html"].read_text(encoding="utf-8")
+    cover = _text(html[:html.index('id="requirements"')])
+    assert re.search(r"Result\. Governing V MCA \d+\.\d m/s = \d+\.\d KCAS : the static balance, point “W = ", cover)
+    assert "V 2 may not be lower than 1.10 times this value" in cover
+    assert "Not demonstrable. The governing values above are no bound for the conditions of 1 point(s)" in cover
+    assert "V MCG point “" in cover and "2.5 s”: " in cover

@@ -221,3 +221,32 @@ def test_the_manifest_shows_its_timings_without_float_noise():
                                     "workers": 1}]})
     assert {r["key"]: r["value"] for r in rows} == {"runs.0.wall_s": "343.6", "runs.0.timings_s.vmcg-1": "0.02907",
                                                      "runs.0.workers": 1}
+
+
+def test_the_cover_names_the_governing_vmca_and_the_points_not_demonstrable(context):
+    """A V_MCA or V_MCL campaign's cover stated no result at all (twinjet-vmca.yaml), and no cover named the
+    points that are not demonstrable, for which the governing value is no bound (Table 1's t_pd 2.5 s)."""
+    (vmca,) = context["cover"]["governing_air"]
+    statics = [fx._vmca_record(w)["vmca"]["V_mca_cas"] for w in (440e3, 500e3, 560e3, 600e3, 620e3, 640e3)]
+    assert vmca["kind"] == "vmca" and vmca["v_mps"] == max(statics) and vmca["how"] == "static balance"
+    assert vmca["v_kt"] == pytest.approx(max(statics) / KNOT) and vmca["n_points"] == 6
+    (missing,) = context["cover"]["not_demonstrated"]
+    assert missing["kind"] == "vmcg" and "2.5" in missing["where"] and missing["reason"]
+
+
+def test_the_governing_vmca_is_the_higher_of_the_balance_and_the_simulated_failure():
+    from flighttest.report.cover_chapter import governing_air
+
+    def vmca(label, static, dynamic, status="ok"):
+        return {"kind": "vmca", "point_id": label, "label": label, "status": status,
+                "vmca": {"status": "ok", "V_mca_cas": static},
+                "vmca_dynamic": {"status": status, "V_mca_dynamic": dynamic, "t_pd": 2.0}}
+
+    records = [vmca("a", 45.0, 52.0), vmca("b", 47.0, 50.0), vmca("c", 46.0, None, "not_demonstrable"),
+               {"kind": "vmcl", "point_id": "l", "label": "landing", "status": "ok", "vmcl": {"status": "ok", "V_mcl": 60.0}},
+               {"kind": "vmcl", "point_id": "m", "label": "m", "status": "error", "vmcl": None}]
+    a, l = governing_air(records)
+    assert (a["kind"], a["v_mps"], a["where"], a["how"], a["n_points"]) == \
+        ("vmca", 52.0, "a", "simulated sudden failure, t_pd 2 s", 3)
+    assert (l["kind"], l["v_mps"], l["where"], l["n_points"]) == ("vmcl", 60.0, "landing", 2)
+    assert governing_air([vmca("c", None, None, "not_demonstrable")]) == []
