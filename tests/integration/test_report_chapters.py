@@ -78,6 +78,7 @@ def test_no_none_and_no_column_names_in_a_rendered_report(tmp_path, make):
     assert not re.search(r"\bNone\b", text)
     assert not re.search(r"\bby\s+and\b", text)  # a pivot heading with no row factor
     assert not re.search(r"[a-z]{2}\.[A-Z][a-z]", text)  # sentences run together by a template's trimmed line
+    assert not re.search(r"\.\s+\.", text)  # the aircraft's description ended twice ("Table 1. . Each value")
     # a list item with a heading and nothing after it (the method's pilot laws of a run without V_MCG points)
     assert not re.search(r"<li><strong>[^<]*</strong>:\s*</li>", html)
     # a campaign key quoted as code (``elevator_law: forward_stick``) names what the user writes
@@ -203,3 +204,27 @@ def test_the_cover_states_the_governing_vmca_and_the_points_not_demonstrable(tmp
     assert "V 2 may not be lower than 1.10 times this value" in cover
     assert "Not demonstrable. The governing values above are no bound for the conditions of 1 point(s)" in cover
     assert "V MCG point “" in cover and "2.5 s”: " in cover
+
+
+@pytest.mark.slow
+def test_an_aircraft_description_ending_in_a_full_stop_is_ended_once(tmp_path):
+    """Every example aircraft's description ends with a full stop: the aircraft chapter read 'its Table 1. . Each value'."""
+    out = fx.huang_table1_run(tmp_path / "huang")
+    stored = out / "aircraft.yaml"
+    stored.write_text(re.sub(r"\ndescription: [^\n]*", "\ndescription: Calibrated to Table 1.", stored.read_text(), count=1))
+    text = _text(render_report(out, pdf=False)["html"].read_text(encoding="utf-8"))
+    assert "— Calibrated to Table 1. Each value as given" in text
+
+
+@pytest.mark.slow
+def test_a_pilot_law_of_one_point_is_counted_in_the_singular(tmp_path):
+    """The assumptions chapter of the build-up read 'elevator unload_nose_wheel (37 points), fixed (1 points)'."""
+    import json
+
+    out = ex.buildup_run(tmp_path / "buildup")
+    path = sorted((out / "points").glob("vmcg-*.json"))[0]
+    record = json.loads(path.read_text())
+    record["conditions"]["elevator_law"] = "fixed"
+    path.write_text(json.dumps(record))
+    text = _text(render_report(out, pdf=False)["html"].read_text(encoding="utf-8"))
+    assert "fixed (1 point)" in text and not re.search(r"\b1 points\b", text)
