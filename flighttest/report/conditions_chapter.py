@@ -67,21 +67,31 @@ def conditions_row(record: dict, columns: list[dict]) -> list[Any]:
 
 def conditions_section(records: list[dict], columns: list[dict], constant: list[dict]) -> dict:
     """Test conditions: values common to all points, the levels of each varying condition and,
-    for a campaign of at most :data:`LIST_ALL_MAX` points, one row per point."""
+    for a campaign of at most :data:`LIST_ALL_MAX` points, one row per point.
+
+    With more than :data:`WIDE_COLUMNS_MAX` varying conditions (a build-up) the rows are ``compact``:
+    the ``usual`` value of each varying condition once, and per point the ``changes`` from it (the
+    build-up example's 39 points x 21 conditions filled 8 pages of tables in 3 column groups); with
+    fewer, each row has its ``values`` and the table is cut in ``parts`` of :data:`TABLE_COLUMNS_MAX`."""
     levels = []
     for c in columns:
         values = {json.dumps(display(c["key"], r["conditions"].get(c["key"]))) for r in records}
         decoded = [json.loads(v) for v in values]
         levels.append({**c, "values": sorted(decoded, key=lambda v: (v is None, str(type(v)), v if v is not None else 0))})
-    rows = [{"point_id": r["point_id"], "label": r.get("label") or "", "values": conditions_row(r, columns)}
-            for r in records] if len(records) <= LIST_ALL_MAX else []
+    listed = records if len(records) <= LIST_ALL_MAX else []
+    compact = bool(listed) and len(columns) > WIDE_COLUMNS_MAX
+    usual = usual_values(records, columns) if compact else {}
+    rows = [{"point_id": r["point_id"], "label": r.get("label") or "",
+             **({"changes": changes(r, columns, usual)} if compact else {"values": conditions_row(r, columns)})}
+            for r in listed]
     # the per-point table in parts of at most TABLE_COLUMNS_MAX conditions, each with the point and
     # label: a page holds about that many columns
     parts = [{"columns": columns[i:i + TABLE_COLUMNS_MAX],
               "rows": [{**row, "values": row["values"][i:i + TABLE_COLUMNS_MAX]} for row in rows]}
-             for i in range(0, len(columns), TABLE_COLUMNS_MAX)] if rows else []
+             for i in range(0, len(columns), TABLE_COLUMNS_MAX)] if rows and not compact else []
     return {"n_points": len(records), "columns": columns, "constant": constant, "levels": levels, "rows": rows,
-            "parts": parts}
+            "parts": parts, "compact": compact,
+            "usual": [{**c, "value": display(c["key"], usual[c["key"]])} for c in columns] if compact else []}
 
 
 def point_conditions(record: dict) -> list[dict]:

@@ -228,3 +228,26 @@ def test_a_pilot_law_of_one_point_is_counted_in_the_singular(tmp_path):
     path.write_text(json.dumps(record))
     text = _text(render_report(out, pdf=False)["html"].read_text(encoding="utf-8"))
     assert "fixed (1 point)" in text and not re.search(r"\b1 points\b", text)
+
+
+def test_a_buildups_conditions_are_the_usual_ones_and_each_points_changes(buildup):
+    """The build-up example's conditions chapter was 8 pages of 39 rows x 21 columns in 3 column groups
+    (one of a single column); it lists the usual value of each varied condition once, then each point's changes."""
+    _, ctx = buildup
+    c = ctx["conditions"]["vmcg"]
+    assert c["compact"] and c["parts"] == [] and len(c["rows"]) == 32
+    usual = {u["key"]: u["value"] for u in c["usual"]}
+    assert usual["rudder_input"] == "step" and usual["configuration"] == "flaps_5"
+    rows = {r["label"]: r for r in c["rows"]}
+    assert rows["baseline"]["changes"] == []
+    assert [(x["label"], x["value"]) for x in rows["ramp rudder 60 deg/s"]["changes"]] == [
+        ("Rudder input", "ramp"), ("Rudder rate", 60.0)]
+
+
+@pytest.mark.slow
+def test_the_buildup_conditions_chapter_is_one_table_of_changes(buildup):
+    out, _ = buildup
+    html = render_report(out, pdf=False)["html"].read_text(encoding="utf-8")
+    chapter = html[html.index('id="conditions"'):html.index('id="table1"')]
+    assert chapter.count("<table class=\"grid") == 1 and 'class="grid conditions-changes"' in chapter
+    assert "Rudder input ramp; Rudder rate 60.0 deg/s" in _text(chapter)
