@@ -18,7 +18,19 @@ _COLORS = STYLE["axes.prop_cycle"].by_key()["color"]
 _STATIC_STYLE = {"color": "#5d6d7e", "linestyle": "--", "linewidth": 1.0}
 
 
-def plot_heading_speed(panel: dict, ax=None):
+def _wrap_at_commas(text: str, width: int) -> str:
+    """``text`` in lines of at most ``width`` characters, broken after its commas only (a condition
+    such as "ISA deviation -25 K" stays on one line)."""
+    lines: list[str] = []
+    for part in text.split(", "):
+        if lines and len(lines[-1]) + 2 + len(part) <= width:
+            lines[-1] += ", " + part
+        else:
+            lines.append(part)
+    return ",\n".join(lines)
+
+
+def plot_heading_speed(panel: dict, ax=None, title_width: int = 45):
     """Largest heading change of each run against its speed, a curve per t_pd, with the limit (25.149(d)).
 
     Parameters
@@ -27,6 +39,8 @@ def plot_heading_speed(panel: dict, ax=None):
         ``curves`` (per t_pd: ``speed_kcas``, ``heading_change_deg``, ``recovered``, ``vmca_kcas``, ``t_pd_s``),
         ``static_kcas`` (the static V_MCA [KCAS] of the panel's points), ``heading_limit_deg``, ``title``.
     ax : matplotlib.axes.Axes, optional
+    title_width : int
+        Characters of a line of the panel's title (its conditions), wrapped at the commas.
 
     Returns
     -------
@@ -54,7 +68,7 @@ def plot_heading_speed(panel: dict, ax=None):
     ax.set_xlabel("Speed at the failure [KCAS]")
     ax.set_ylabel("Largest heading change [deg]")
     if panel["title"]:
-        ax.set_title(panel["title"])
+        ax.set_title(_wrap_at_commas(panel["title"], title_width))
     return ax
 
 
@@ -67,7 +81,7 @@ def figure_vmca_dynamic(chapter: dict) -> Figure:
         fig = Figure(figsize=(7.0, 2.5 * rows + 0.4), layout="constrained")
         axes = fig.subplots(rows, columns, squeeze=False, sharey=True)
         for k, (ax, panel) in enumerate(zip(axes.flat, panels)):
-            plot_heading_speed(panel, ax)
+            plot_heading_speed(panel, ax, title_width=30 if columns == 3 else 45)
             if k % columns:
                 ax.set_ylabel("")  # the row shares the first panel's axis
         for ax in list(axes.flat)[len(panels):]:

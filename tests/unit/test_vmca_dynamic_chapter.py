@@ -76,3 +76,23 @@ def test_the_page_has_the_chapter_and_the_heading_criterion(records, tmp_path):
     static = {**records_context([{**r, "vmca_dynamic": None} for r in records], {}, tmp_path), "uncertainty": None}
     html = render_html(static, make_figures(static))
     assert 'id="vmca-dynamic"' not in html and "Not checked: no V<sub>MCA</sub> point" in html
+
+
+def test_each_panel_title_stays_over_its_own_panel():
+    """The AFM example's nine panels were titled 'Pressure altitude 0 ft, ISA deviation -25 K, OAT -10 °C' on one
+    line each, wider than the panel: the titles ran into each other. They wrap at the commas."""
+    curve = {"t_pd_s": 1.0, "label": "p", "speed_kcas": [90.0, 100.0, 120.0], "heading_change_deg": [20.0, 8.0, 6.0],
+             "recovered": [False, True, True], "vmca_kcas": 95.0}
+    panels = [{"title": f"Pressure altitude {alt:,} ft, ISA deviation {dt:d} K, OAT {oat:d} °C", "curves": [curve],
+               "static_kcas": [88.0], "heading_limit_deg": 20.0}
+              for alt, dt, oat in [(0, -25, -10), (0, -35, -20), (4000, -5, 2), (8000, 15, 14)] * 2 + [(0, 25, 40)]]
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig = figure_vmca_dynamic({"panels": panels})
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    for ax in [a for a in fig.axes if a.get_visible() and a.get_title()]:
+        title, box = ax.title.get_window_extent(renderer), ax.get_window_extent(renderer)
+        assert title.x0 >= box.x0 - 2 and title.x1 <= box.x1 + 2, ax.get_title()
+    assert fig.axes[0].get_title() == "Pressure altitude 0 ft,\nISA deviation -25 K,\nOAT -10 °C"
