@@ -149,7 +149,8 @@ def _air_values(record: dict) -> list[tuple[float, str]]:
 def governing_air(records: list[dict]) -> list[dict]:
     """The governing V_MCA and V_MCL of the campaign's points, each present kind one dict: ``kind``
     (``vmca``, ``vmcl``), ``v_mps``, ``v_kt``, ``how`` (the method that gave it), ``where`` (the point's
-    label) and ``n_points`` (the points of the kind)."""
+    label), ``n_points`` (the points of the kind) and ``simulated`` (whether a V_MCA point's simulated
+    sudden failure gave a value to compare with the balances)."""
     out = []
     for kind in ("vmca", "vmcl"):
         points = [r for r in records if r["kind"] == kind]
@@ -158,7 +159,7 @@ def governing_air(records: list[dict]) -> list[dict]:
             continue
         v, how, where = max(found, key=lambda f: f[0])
         out.append({"kind": kind, "v_mps": v, "v_kt": in_unit(v, KNOT), "how": how, "where": where,
-                    "n_points": len(points)})
+                    "n_points": len(points), "simulated": any(how.startswith("simulated") for _, how, _ in found)})
     return out
 
 

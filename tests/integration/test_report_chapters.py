@@ -202,6 +202,7 @@ def test_the_cover_states_the_governing_vmca_and_the_points_not_demonstrable(tmp
     cover = _text(html[:html.index('id="requirements"')])
     assert re.search(r"Result\. Governing V MCA \d+\.\d m/s = \d+\.\d KCAS : the static balance, point “W = ", cover)
     assert "V 2 may not be lower than 1.10 times this value" in cover
+    assert "simulated sudden failure taken whichever" not in cover  # the fixture's V_MCA points have no simulation
     assert "Not demonstrable. The governing values above are no bound for the conditions of 1 point(s)" in cover
     assert "V MCG point “" in cover and "2.5 s”: " in cover
 

@@ -229,7 +229,7 @@ def test_the_cover_names_the_governing_vmca_and_the_points_not_demonstrable(cont
     (vmca,) = context["cover"]["governing_air"]
     statics = [fx._vmca_record(w)["vmca"]["V_mca_cas"] for w in (440e3, 500e3, 560e3, 600e3, 620e3, 640e3)]
     assert vmca["kind"] == "vmca" and vmca["v_mps"] == max(statics) and vmca["how"] == "static balance"
-    assert vmca["v_kt"] == pytest.approx(max(statics) / KNOT) and vmca["n_points"] == 6
+    assert vmca["v_kt"] == pytest.approx(max(statics) / KNOT) and vmca["n_points"] == 6 and not vmca["simulated"]
     (missing,) = context["cover"]["not_demonstrated"]
     assert missing["kind"] == "vmcg" and "2.5" in missing["where"] and missing["reason"]
 
@@ -246,7 +246,7 @@ def test_the_governing_vmca_is_the_higher_of_the_balance_and_the_simulated_failu
                {"kind": "vmcl", "point_id": "l", "label": "landing", "status": "ok", "vmcl": {"status": "ok", "V_mcl": 60.0}},
                {"kind": "vmcl", "point_id": "m", "label": "m", "status": "error", "vmcl": None}]
     a, l = governing_air(records)
-    assert (a["kind"], a["v_mps"], a["where"], a["how"], a["n_points"]) == \
-        ("vmca", 52.0, "a", "simulated sudden failure, t_pd 2 s", 3)
+    assert (a["kind"], a["v_mps"], a["where"], a["how"], a["n_points"], a["simulated"]) == \
+        ("vmca", 52.0, "a", "simulated sudden failure, t_pd 2 s", 3, True)
     assert (l["kind"], l["v_mps"], l["where"], l["n_points"]) == ("vmcl", 60.0, "landing", 2)
     assert governing_air([vmca("c", None, None, "not_demonstrable")]) == []
