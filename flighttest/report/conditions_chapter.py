@@ -15,7 +15,8 @@ from ..rundir.columns import COLUMNS, column, display
 __all__ = ["LIST_ALL_MAX", "WIDE_COLUMNS_MAX", "describe", "condition_columns", "conditions_section", "conditions_row",
            "point_conditions", "configuration", "result", "usual_values", "changes"]
 
-#: Most conditions in one per-point table (more are split into further tables).
+#: Most varying conditions shown as columns of the per-point conditions table (with more, each point
+#: lists its changes from the usual conditions).
 TABLE_COLUMNS_MAX = 8
 #: Largest campaign whose points are all listed in the conditions and comparison tables.
 LIST_ALL_MAX = 40
@@ -69,28 +70,22 @@ def conditions_section(records: list[dict], columns: list[dict], constant: list[
     """Test conditions: values common to all points, the levels of each varying condition and,
     for a campaign of at most :data:`LIST_ALL_MAX` points, one row per point.
 
-    With more than :data:`WIDE_COLUMNS_MAX` varying conditions (a build-up) the rows are ``compact``:
-    the ``usual`` value of each varying condition once, and per point the ``changes`` from it (the
-    build-up example's 39 points x 21 conditions filled 8 pages of tables in 3 column groups); with
-    fewer, each row has its ``values`` and the table is cut in ``parts`` of :data:`TABLE_COLUMNS_MAX`."""
+    With more varying conditions than one table holds (:data:`TABLE_COLUMNS_MAX`, a build-up) the rows
+    are ``compact``: the ``usual`` value of each varying condition once, and per point the ``changes``
+    from it (the build-up example's 39 points x 21 conditions filled 8 pages of tables in 3 column
+    groups); with fewer (a matrix such as the demo's 5), each row has its ``values`` in one table."""
     levels = []
     for c in columns:
         values = {json.dumps(display(c["key"], r["conditions"].get(c["key"]))) for r in records}
         decoded = [json.loads(v) for v in values]
         levels.append({**c, "values": sorted(decoded, key=lambda v: (v is None, str(type(v)), v if v is not None else 0))})
     listed = records if len(records) <= LIST_ALL_MAX else []
-    compact = bool(listed) and len(columns) > WIDE_COLUMNS_MAX
+    compact = bool(listed) and len(columns) > TABLE_COLUMNS_MAX
     usual = usual_values(records, columns) if compact else {}
     rows = [{"point_id": r["point_id"], "label": r.get("label") or "",
              **({"changes": changes(r, columns, usual)} if compact else {"values": conditions_row(r, columns)})}
             for r in listed]
-    # the per-point table in parts of at most TABLE_COLUMNS_MAX conditions, each with the point and
-    # label: a page holds about that many columns
-    parts = [{"columns": columns[i:i + TABLE_COLUMNS_MAX],
-              "rows": [{**row, "values": row["values"][i:i + TABLE_COLUMNS_MAX]} for row in rows]}
-             for i in range(0, len(columns), TABLE_COLUMNS_MAX)] if rows and not compact else []
-    return {"n_points": len(records), "columns": columns, "constant": constant, "levels": levels, "rows": rows,
-            "parts": parts, "compact": compact,
+    return {"n_points": len(records), "columns": columns, "constant": constant, "levels": levels, "rows": rows, "compact": compact,
             "usual": [{**c, "value": display(c["key"], usual[c["key"]])} for c in columns] if compact else []}
 
 

@@ -236,7 +236,7 @@ def test_a_buildups_conditions_are_the_usual_ones_and_each_points_changes(buildu
     (one of a single column); it lists the usual value of each varied condition once, then each point's changes."""
     _, ctx = buildup
     c = ctx["conditions"]["vmcg"]
-    assert c["compact"] and c["parts"] == [] and len(c["rows"]) == 32
+    assert c["compact"] and len(c["columns"]) > 8 and len(c["rows"]) == 32
     usual = {u["key"]: u["value"] for u in c["usual"]}
     assert usual["rudder_input"] == "step" and usual["configuration"] == "flaps_5"
     rows = {r["label"]: r for r in c["rows"]}
@@ -252,3 +252,17 @@ def test_the_buildup_conditions_chapter_is_one_table_of_changes(buildup):
     chapter = html[html.index('id="conditions"'):html.index('id="table1"')]
     assert chapter.count("<table class=\"grid") == 1 and 'class="grid conditions-changes"' in chapter
     assert "Rudder input ramp; Rudder rate 60.0 deg/s" in _text(chapter)
+
+
+def test_a_matrix_keeps_its_conditions_as_columns():
+    """A factorial matrix (the demo's weight x CG x t_pd x altitude x OAT, 5 columns) reads best as columns:
+    only a campaign whose varied conditions do not fit one table lists each point's changes."""
+    from flighttest.report.conditions_chapter import condition_columns, conditions_section
+
+    keys = ["weight_kg", "cg_mac_percent", "t_pd_s", "altitude_m", "temperature_K"]
+    records = [{"point_id": f"vmcg-{i}", "label": f"p{i}", "conditions": {k: float(i + j) for j, k in enumerate(keys)}}
+               for i in range(3)]
+    columns, constant = condition_columns(records)
+    c = conditions_section(records, columns, constant)
+    assert not c["compact"] and c["usual"] == [] and sorted(x["key"] for x in c["columns"]) == sorted(keys)
+    assert all(len(r["values"]) == 5 for r in c["rows"])
