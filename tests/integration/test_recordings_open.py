@@ -11,6 +11,7 @@ what the viewer showed for the 8 MB demo recording).
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 import subprocess
@@ -25,6 +26,7 @@ from rerun.chunk import RrdReader
 from flighttest.campaign import load_campaign
 from flighttest.cli import main, view
 from flighttest.rerunlog import APPLICATION_ID
+from flighttest.rerunlog.blueprint import MAX_POINT_TABS
 from flighttest.runner.batches import point_record
 from flighttest.runner.evaluate import evaluate_point
 from flighttest.rundir.store import RunDirectory
@@ -38,8 +40,10 @@ _ACTIVATION = re.compile(r'BlueprintActivationCommand\(StoreId\(Blueprint, "([^"
                          r'make_active: (true|false), make_default: (true|false)\)')
 
 
-def _air_run(out: Path, kind: str) -> Path:
-    """A run of one point of the example twin: a simulated V_MCA (``vmca``) or a V_MCL (``vmcl``)."""
+@functools.cache
+def _air_point(kind: str, out: Path):
+    """(record, result, history frame) of one point of the example twin: a simulated V_MCA (``vmca``) or a
+    V_MCL (``vmcl``), evaluated once for every recording that holds it."""
     out.mkdir(parents=True, exist_ok=True)
     point = {"vmca": "{kind: vmca, label: air 65 t, weight: 65 t, t_pd: 1 s, configuration: flaps_5}",
              "vmcl": "{kind: vmcl, label: landing 65 t, weight: 65 t, configuration: landing}"}[kind]
@@ -48,7 +52,12 @@ def _air_run(out: Path, kind: str) -> Path:
                     f"defaults: {{failed_engine: critical}}\npoints:\n  - {point}\n")
     campaign = load_campaign(path)
     evaluation = evaluate_point(campaign.aircraft, campaign.points[0], keep_histories=True)
-    record = point_record(campaign.points[0], evaluation)
+    return point_record(campaign.points[0], evaluation), evaluation
+
+
+def _air_run(out: Path, kind: str, tmp: Path) -> Path:
+    """A run of one point of the example twin: a simulated V_MCA (``vmca``) or a V_MCL (``vmcl``)."""
+    record, evaluation = _air_point(kind, tmp)
     run = out / "run"
     if kind == "vmcl":  # a V_MCL point is logged from its record and its history file, not from a part
         for folder in ("points", "histories"):
@@ -58,21 +67,31 @@ def _air_run(out: Path, kind: str) -> Path:
     return fx.write_run(run, [(record, evaluation.result)], aircraft=TWIN)
 
 
-@pytest.fixture(scope="module", params=["ground", "air", "landing", pytest.param("flights", marks=pytest.mark.slow)])
+@pytest.fixture(scope="module", params=["ground", "air", "landing", "afm", "uncertainty",
+                                        pytest.param("flights", marks=pytest.mark.slow)])
 def recording(request, tmp_path_factory):
     """(.rrd, run id) of a run of each kind: V_MCG searches with V_MCA sweeps and a point not demonstrable
-    (as Table 1 and the demo matrix), a simulated V_MCA, a V_MCL, and the flown cuts with their build-up
+    (as Table 1 and the demo matrix), a simulated V_MCA, a V_MCL, a flight-manual expansion (V_MCG points,
+    V_MCA sweeps and simulated V_MCA in one run, as twinjet-afm.yaml), an uncertainty run (more V_MCG points
+    than the viewer has tabs for, as twinjet-uncertainty.yaml's 411), and the flown cuts with their build-up
     (``flighttest run`` on campaigns/flight-review-example.yaml, about 2 min)."""
     tmp = tmp_path_factory.mktemp(request.param)
+    points = tmp_path_factory.getbasetemp() / "air-points"
     if request.param == "ground":
         return fx.write_run(tmp, fx.campaign_items()), "run-1"
+    if request.param == "afm":
+        record, evaluation = _air_point("vmca", points)
+        return fx.write_run(tmp, fx.campaign_items() + [(record, evaluation.result)], aircraft=TWIN), "run-1"
+    if request.param == "uncertainty":
+        samples = [(fx.vmcg_record(f"s{i:03d}", t_pd=1.0 + 0.01 * i), fx.vmcg_result()) for i in range(MAX_POINT_TABS + 6)]
+        return fx.write_run(tmp, samples), "run-1"
     if request.param == "flights":
         out = tmp / "run"
         assert main(["run", str(ROOT / "campaigns" / "flight-review-example.yaml"), "-o", str(out), "--jobs", "1",
                      "--no-pdf"]) == 0
         rrd = out / "timehistories.rrd"
         return rrd, json.loads((out / "manifest.json").read_text())["run_id"]
-    return _air_run(tmp, {"air": "vmca", "landing": "vmcl"}[request.param]), "run-1"
+    return _air_run(tmp, {"air": "vmca", "landing": "vmcl"}[request.param], points), "run-1"
 
 
 def _messages(path: Path) -> tuple[list[tuple[str, str, str]], list[tuple[str, str, bool, bool]]]:
@@ -121,6 +140,10 @@ def test_the_recording_is_read_as_the_viewer_reads_it(recording):
     entities = set(reader.store().schema().entity_paths())
     origins = _views(rrd)
     assert origins and set(origins.values()) <= entities | {"/"}, "every view shows entities of the recording"
+    tabs = {o.split("/")[2] for o in origins.values() if o.startswith("/points/")}
+    assert 0 < len(tabs) <= MAX_POINT_TABS or not any(e.startswith("/points/") for e in entities)
+    if rrd.parent.name.startswith("uncertainty"):  # 30 V_MCG points: the first MAX_POINT_TABS have a tab
+        assert len(tabs) == MAX_POINT_TABS, tabs
 
 
 def test_the_layout_file_holds_the_same_blueprint_and_no_recording(recording):
