@@ -78,6 +78,7 @@ def test_no_none_and_no_column_names_in_a_rendered_report(tmp_path, make):
     assert not re.search(r"\bNone\b", text)
     assert not re.search(r"\bby\s+and\b", text)  # a pivot heading with no row factor
     assert not re.search(r"[a-z]{2}\.[A-Z][a-z]", text)  # sentences run together by a template's trimmed line
+    assert not re.search(r"\.\s+\.", text)  # the aircraft's description ended twice ("Table 1. . Each value")
     # a list item with a heading and nothing after it (the method's pilot laws of a run without V_MCG points)
     assert not re.search(r"<li><strong>[^<]*</strong>:\s*</li>", html)
     # a campaign key quoted as code (``elevator_law: forward_stick``) names what the user writes
@@ -192,3 +193,76 @@ def test_the_cover_headlines_the_higher_of_prediction_and_flight_test():
     assert (alone["kind"], alone["n_compared"]) == ("predicted", 1)
     assert governing_result(None, None, {"groups": [{"group": "g", "corrected": {}, "measured": {"vmcg_mps": 50.0}}]})[
         "kind"] == "measured_only"
+
+
+@pytest.mark.slow
+def test_the_cover_states_the_governing_vmca_and_the_points_not_demonstrable(tmp_path):
+    """The V_MCA example's cover had no result box; Table 1's did not say that t_pd 2.5 s is not demonstrable."""
+    html = render_report(fx.huang_table1_run(tmp_path / "huang"), pdf=False)["html"].read_text(encoding="utf-8")
+    cover = _text(html[:html.index('id="requirements"')])
+    assert re.search(r"Result\. Governing V MCA \d+\.\d m/s = \d+\.\d KCAS : the static balance, point “W = ", cover)
+    assert "V 2 may not be lower than 1.10 times this value" in cover
+    assert "simulated sudden failure taken whichever" not in cover  # the fixture's V_MCA points have no simulation
+    assert "Not demonstrable. The governing values above are no bound for the conditions of 1 point(s)" in cover
+    assert "V MCG point “" in cover and "2.5 s”: " in cover
+
+
+@pytest.mark.slow
+def test_an_aircraft_description_ending_in_a_full_stop_is_ended_once(tmp_path):
+    """Every example aircraft's description ends with a full stop: the aircraft chapter read 'its Table 1. . Each value'."""
+    out = fx.huang_table1_run(tmp_path / "huang")
+    stored = out / "aircraft.yaml"
+    stored.write_text(re.sub(r"\ndescription: [^\n]*", "\ndescription: Calibrated to Table 1.", stored.read_text(), count=1))
+    text = _text(render_report(out, pdf=False)["html"].read_text(encoding="utf-8"))
+    assert "— Calibrated to Table 1. Each value as given" in text
+
+
+@pytest.mark.slow
+def test_a_pilot_law_of_one_point_is_counted_in_the_singular(tmp_path):
+    """The assumptions chapter of the build-up read 'elevator unload_nose_wheel (37 points), fixed (1 points)'."""
+    import json
+
+    out = ex.buildup_run(tmp_path / "buildup")
+    path = sorted((out / "points").glob("vmcg-*.json"))[0]
+    record = json.loads(path.read_text())
+    record["conditions"]["elevator_law"] = "fixed"
+    path.write_text(json.dumps(record))
+    text = _text(render_report(out, pdf=False)["html"].read_text(encoding="utf-8"))
+    assert "fixed (1 point)" in text and not re.search(r"\b1 points\b", text)
+
+
+def test_a_buildups_conditions_are_the_usual_ones_and_each_points_changes(buildup):
+    """The build-up example's conditions chapter was 8 pages of 39 rows x 21 columns in 3 column groups
+    (one of a single column); it lists the usual value of each varied condition once, then each point's changes."""
+    _, ctx = buildup
+    c = ctx["conditions"]["vmcg"]
+    assert c["compact"] and len(c["columns"]) > 8 and len(c["rows"]) == 32
+    usual = {u["key"]: u["value"] for u in c["usual"]}
+    assert usual["rudder_input"] == "step" and usual["configuration"] == "flaps_5"
+    rows = {r["label"]: r for r in c["rows"]}
+    assert rows["baseline"]["changes"] == []
+    assert [(x["label"], x["value"]) for x in rows["ramp rudder 60 deg/s"]["changes"]] == [
+        ("Rudder input", "ramp"), ("Rudder rate", 60.0)]
+
+
+@pytest.mark.slow
+def test_the_buildup_conditions_chapter_is_one_table_of_changes(buildup):
+    out, _ = buildup
+    html = render_report(out, pdf=False)["html"].read_text(encoding="utf-8")
+    chapter = html[html.index('id="conditions"'):html.index('id="table1"')]
+    assert chapter.count("<table class=\"grid") == 1 and 'class="grid conditions-changes"' in chapter
+    assert "Rudder input ramp; Rudder rate 60.0 deg/s" in _text(chapter)
+
+
+def test_a_matrix_keeps_its_conditions_as_columns():
+    """A factorial matrix (the demo's weight x CG x t_pd x altitude x OAT, 5 columns) reads best as columns:
+    only a campaign whose varied conditions do not fit one table lists each point's changes."""
+    from flighttest.report.conditions_chapter import condition_columns, conditions_section
+
+    keys = ["weight_kg", "cg_mac_percent", "t_pd_s", "altitude_m", "temperature_K"]
+    records = [{"point_id": f"vmcg-{i}", "label": f"p{i}", "conditions": {k: float(i + j) for j, k in enumerate(keys)}}
+               for i in range(3)]
+    columns, constant = condition_columns(records)
+    c = conditions_section(records, columns, constant)
+    assert not c["compact"] and c["usual"] == [] and sorted(x["key"] for x in c["columns"]) == sorted(keys)
+    assert all(len(r["values"]) == 5 for r in c["rows"])
