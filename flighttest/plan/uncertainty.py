@@ -163,6 +163,10 @@ def _read_inputs(spec: UncertaintySpec, file: str, root) -> tuple[list[Uncertain
             problem(loc, f"expected {order}, found low {dist.low!r}, high {dist.high!r}"
                     + (f", {names[2]} {getattr(dist, names[2])!r}" if len(names) > 2 else ""))
             continue
+        if dist.distribution == "uniform" and low == high:  # a constant, not an uncertain input
+            problem(loc, f"a uniform distribution needs low < high, found low {dist.low!r}, high {dist.high!r}: "
+                    f"give a fixed {key} in the point or defaults, or widen the bounds")
+            continue
         drawn = _draw(rng, dist.distribution, low, high, values, spec.samples)
         inputs.append(UncertainInput(key, dist.distribution, low, high, values, tuple(float(v) for v in drawn)))
     return inputs, problems

@@ -50,6 +50,9 @@ CASES = {
     "engine-name-of-50000-characters.yaml": (3, 7, "[... 49,072 characters ...]"),
     # tracebacks and wrong exit statuses
     "uniform-low-above-high.yaml": (3, 12, "uncertainty.inputs.t_pd: expected low <= high, found low '1.5 s'"),
+    "uniform-low-equals-high.yaml": (4, 12, "uncertainty.inputs.t_pd: a uniform distribution needs low < high, "
+                                            "found low '1 s', high '1000 ms': give a fixed t_pd in the point or "
+                                            "defaults, or widen the bounds"),
     "afm-all-blank.yaml": (3, 7, "afm.0: every cell of the table is outside the aircraft's data"),
     # silent misreadings
     "cards-empty.yaml": (4, 8, "cards: the section is empty: give its settings, 'cards: {}' for the defaults"),
