@@ -20,7 +20,23 @@ _FLIGHT = re.compile(r"^/flights/((?:[^/\\]|\\.)+)/")
 _GROUP = re.compile(r"^/flight_groups/((?:[^/\\]|\\.)+)/")
 
 
-def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+def _sim_window(prefix: str, spans: Mapping[str, tuple[float, float]]) -> dict:
+    """Time-series view arguments that show the ``sim_time`` span of the runs under ``prefix`` [s], from the first
+    to the last time any of its entities holds; none when it holds none.
+
+    The recording's timeline is the union of every tab's runs (a V_MCA search's minute beside a V_MCL roll
+    run of 10 s): each tab shows its own, the scalar axis fitted to the data shown."""
+    inside = [span for entity, span in spans.items() if entity.startswith(prefix + "/")]
+    if not inside:
+        return {}
+    # in ns, rounded as the index is (the SDK's seconds= truncates 10 s to 9.999999999 s)
+    start = rrb.TimeRangeBoundary.absolute(nanos=round(min(first for first, _ in inside) * 1e9))
+    end = rrb.TimeRangeBoundary.absolute(nanos=round(max(last for _, last in inside) * 1e9))
+    return {"axis_x": rrb.TimeAxis(view_range=rrb.TimeRange(start=start, end=end)),
+            "time_ranges": rrb.VisibleTimeRange(SIM_TIME, start=start, end=end)}
+
+
+def _point_tab(prefix: str, name: str, paths: set[str], window: dict) -> rrb.Container:
     """3D runway view and search log beside deviation, heading/sideslip, rudder and thrust panels."""
     source = next((f"{prefix}/{name}" for name in ("governing", "closest") if f"{prefix}/{name}/deviation_m" in paths),
                   f"{prefix}/runs")
@@ -34,14 +50,15 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
     series = rrb.Vertical(
         rrb.TimeSeriesView(name="lateral deviation [m] (grey: every run of the search)", defaults=grey,
-                           plot_legend=rrb.PlotLegend(visible=False),
+                           plot_legend=rrb.PlotLegend(visible=False), **window,
                            contents=contents(f"{prefix}/runs/deviation_m", f"{source}/deviation_m")),
-        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide,
+        rrb.TimeSeriesView(name="heading, track and path sideslip [deg]", plot_legend=legend, defaults=wide, **window,
                            contents=contents(f"{source}/heading_deg")),
         rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
-                           plot_legend=rrb.PlotLegend(visible=False),
+                           plot_legend=rrb.PlotLegend(visible=False), **window,
                            contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
-        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, contents=contents(f"{source}/thrust_kN")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, defaults=wide, **window,
+                           contents=contents(f"{source}/thrust_kN")),
     )
     left = rrb.Vertical(
         rrb.Spatial3DView(name="runway", origin=f"{prefix}/world",
@@ -59,7 +76,7 @@ def _point_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
     return rrb.Horizontal(left, series, column_shares=[1, 1], name=name)
 
 
-def _air_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+def _air_tab(prefix: str, name: str, paths: set[str], window: dict) -> rrb.Container:
     """A simulated V_MCA: the air view and search log beside heading, bank and sideslip, rates, controls and
     thrust (the point's tab, laid out as a V_MCG point's); a V_MCL point's, without the search it has not."""
     source = next(f"{prefix}/{name}" for name in ("governing", "closest") if f"{prefix}/{name}/attitude_deg" in paths)
@@ -69,24 +86,21 @@ def _air_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
 
     grey = [rr.SeriesLines(colors=[(*GREY, 110)], widths=[1.0])]
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
-    # the whole minute of the recovery in every panel (the view's default range follows the time cursor)
-    whole = rrb.TimeAxis(view_range=rrb.TimeRange(start=rrb.TimeRangeBoundary.infinite(),
-                                                   end=rrb.TimeRangeBoundary.infinite()))
     views = [
         rrb.TimeSeriesView(name="heading change [deg] with the limits (grey: every run of the search)", defaults=grey,
-                           plot_legend=rrb.PlotLegend(visible=False), axis_x=whole,
+                           plot_legend=rrb.PlotLegend(visible=False), **window,
                            contents=contents(f"{prefix}/runs/heading_deg", f"{source}/heading_deg")),
-        rrb.TimeSeriesView(name="bank, sideslip, pitch attitude [deg]", plot_legend=legend, axis_x=whole,
+        rrb.TimeSeriesView(name="bank, sideslip, pitch attitude [deg]", plot_legend=legend, **window,
                            contents=contents(f"{source}/attitude_deg")),
-        rrb.TimeSeriesView(name="roll and yaw rate [deg/s]", plot_legend=legend, axis_x=whole,
+        rrb.TimeSeriesView(name="roll and yaw rate [deg/s]", plot_legend=legend, **window,
                            contents=contents(f"{source}/rates_degps")),
         rrb.TimeSeriesView(name="rudder and aileron [deg] (grey: rudder of every run)", defaults=grey,
-                           plot_legend=rrb.PlotLegend(visible=False), axis_x=whole,
+                           plot_legend=rrb.PlotLegend(visible=False), **window,
                            contents=contents(f"{prefix}/runs/rudder_deg", f"{source}/controls_deg")),
-        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, axis_x=whole, contents=contents(f"{source}/thrust_kN")),
+        rrb.TimeSeriesView(name="thrust [kN]", plot_legend=legend, **window, contents=contents(f"{source}/thrust_kN")),
     ]
     if f"{source}/pedal_force_N" in paths:
-        views.append(rrb.TimeSeriesView(name="rudder pedal force [N]", plot_legend=legend, axis_x=whole,
+        views.append(rrb.TimeSeriesView(name="rudder pedal force [N]", plot_legend=legend, **window,
                                         contents=contents(f"{source}/pedal_force_N")))
     left = rrb.Vertical(
         rrb.Spatial3DView(name="flight path (air axes: x the heading at the cut, z down)", origin=f"{prefix}/world",
@@ -109,12 +123,12 @@ def _is_air(prefix: str, paths: set[str]) -> bool:
     return any(f"{prefix}/{name}/attitude_deg" in paths for name in ("governing", "closest"))
 
 
-def _flight_tab(prefix: str, name: str, paths: set[str]) -> rrb.Container:
+def _flight_tab(prefix: str, name: str, paths: set[str], window: dict) -> rrb.Container:
     """A flown cut: its summary beside deviation, heading, controls and thrust, measured over predicted."""
     legend = rrb.PlotLegend(corner=rrb.Corner2D.RightBottom)
 
     def view(signal: str, title: str) -> rrb.TimeSeriesView:
-        return rrb.TimeSeriesView(name=title, plot_legend=legend,
+        return rrb.TimeSeriesView(name=title, plot_legend=legend, **window,
                                   contents=[f"+ {prefix}/{kind}/{signal}" for kind in ("predicted", "measured")
                                             if f"{prefix}/{kind}/{signal}" in paths])
 
@@ -141,7 +155,8 @@ def _natural_key(text: str) -> list:
     return [(0, float(part), "") if i % 2 else (1, 0.0, part) for i, part in enumerate(re.split(r"(\d+(?:\.\d+)?)", text))]
 
 
-def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | None = None) -> rrb.Blueprint:
+def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | None = None,
+                      spans: Mapping[str, tuple[float, float]] | None = None) -> rrb.Blueprint:
     """The default layout for a recording holding ``entity_paths``.
 
     One tab per V_MCG point and per simulated V_MCA point (at most :data:`MAX_POINT_TABS` together, in
@@ -158,13 +173,18 @@ def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | N
         Entity paths of the recording (e.g. from its schema).
     labels : mapping of str to str, optional
         Tab name of each point, by its entity path (:func:`~flighttest.rerunlog.point_path`); default the point id.
+    spans : mapping of str to (float, float), optional
+        First and last ``sim_time`` [s] of each entity (:attr:`~flighttest.rerunlog.encoding.Sink.spans`):
+        the time series of a point's or a flight's tab show the span of its own runs. Default: the viewer's.
     """
     paths = set(entity_paths)
     labels = dict(labels or {})
+    spans = dict(spans or {})
     prefixes = {f"/points/{m.group(1)}" for p in paths if (m := _POINT.match(p)) and "/world" in p}
     named = {prefix: labels.get(prefix) or prefix.removeprefix("/points/").replace("\\", "") for prefix in prefixes}
     order = sorted(prefixes, key=lambda prefix: (_natural_key(named[prefix]), prefix))
-    tabs = [(_air_tab if _is_air(prefix, paths) else _point_tab)(prefix, named[prefix], paths)
+    tabs = [(_air_tab if _is_air(prefix, paths) else _point_tab)(prefix, named[prefix], paths,
+                                                                  _sim_window(prefix, spans))
             for prefix in order[:MAX_POINT_TABS]]
     groups = sorted({p.rsplit("/", 1)[0] for p in paths if p.startswith("/vmca/") and p.endswith("/speeds_mps")})
     if groups:
@@ -180,7 +200,8 @@ def default_blueprint(entity_paths: Iterable[str], labels: Mapping[str, str] | N
         ))
     flights = sorted({f"/flights/{m.group(1)}" for p in paths if (m := _FLIGHT.match(p))},
                      key=lambda prefix: (_natural_key(labels.get(prefix) or prefix), prefix))
-    tabs += [_flight_tab(prefix, labels.get(prefix) or prefix, paths) for prefix in flights[:MAX_POINT_TABS]]
+    tabs += [_flight_tab(prefix, labels.get(prefix) or prefix, paths, _sim_window(prefix, spans))
+             for prefix in flights[:MAX_POINT_TABS]]
     builds = sorted({f"/flight_groups/{m.group(1)}" for p in paths if (m := _GROUP.match(p))})
     tabs += [_group_tab(prefix, labels.get(prefix) or prefix) for prefix in builds]
     timeline = SIM_TIME if prefixes or flights else (WEIGHT if groups else SIM_TIME)

@@ -11,7 +11,7 @@ the module to check.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pyarrow as pa
@@ -71,6 +71,8 @@ class Sink:
 
     recording: rr.RecordingStream
     entities: set[str]
+    #: first and last time [s] of each entity logged on a duration timeline (for the blueprint's time ranges)
+    spans: dict[str, tuple[float, float]] = field(default_factory=dict)
 
 
 class Batch:
@@ -98,8 +100,12 @@ class Batch:
         self.fields: list[pa.Field] = []
         self.arrays: list[pa.Array] = []
         self.entities: dict[str, None] = {}  #: entity paths of the columns, in order
+        self.span: tuple[float, float] | None = None  #: first and last index value of a duration timeline [s]
         if duration is not None:
-            ns = np.round(np.asarray(duration, dtype=float) * 1e9).astype(np.int64)
+            duration = np.asarray(duration, dtype=float)
+            if len(duration):
+                self.span = (float(duration.min()), float(duration.max()))
+            ns = np.round(duration * 1e9).astype(np.int64)
             self._index(pa.array(ns, pa.duration("ns")))
         elif sequence is not None:
             self._index(pa.array(np.asarray(sequence, dtype=np.int64), pa.int64()))
@@ -234,5 +240,9 @@ class Batch:
         """Log the batch (nothing when it holds no component)."""
         if self.entities:
             sink.entities.update(self.entities)
+            if self.span is not None:
+                for entity in self.entities:
+                    first, last = sink.spans.get(entity, self.span)
+                    sink.spans[entity] = (min(first, self.span[0]), max(last, self.span[1]))
             batch = pa.RecordBatch.from_arrays(self.arrays, schema=pa.schema(self.fields))
             sink.recording.send_record_batch(batch, index=[self.timeline] if self.timeline else None)

@@ -156,7 +156,7 @@ def merge_parts(out_dir: str | Path, run_id: str) -> Path:
             empty.text_document("/summary", "No point of this run was logged.", markdown=False)
             empty.send(sink)
         labels = {point_path(r["point_id"]): r.get("label") or r["point_id"] for r in records} | flight_labels
-        blueprint = default_blueprint(sink.entities, labels)
+        blueprint = default_blueprint(sink.entities, labels, sink.spans)
         # active as well as default: the web viewer streams the file and has made a layout of its own from
         # the data by the time the blueprint (last in the file) arrives, and keeps that one unless told to
         # activate this; the native viewer (rerun 0.41) loads the file through its Viewer catalog, which

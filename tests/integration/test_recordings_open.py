@@ -25,7 +25,7 @@ from rerun.chunk import RrdReader
 
 from flighttest.campaign import load_campaign
 from flighttest.cli import main, view
-from flighttest.rerunlog import APPLICATION_ID
+from flighttest.rerunlog import APPLICATION_ID, point_path
 from flighttest.rerunlog.blueprint import MAX_POINT_TABS
 from flighttest.runner.batches import point_record
 from flighttest.runner.evaluate import evaluate_point
@@ -154,6 +154,51 @@ def test_the_layout_file_holds_the_same_blueprint_and_no_recording(recording):
     assert RrdReader(rbl).recordings() == []
     assert [(a, active, default) for a, _, active, default in activations] == [(APPLICATION_ID, True, True)]
     assert sorted(_views(rbl).values()) == sorted(_views(rrd).values())
+
+
+def _time_ranges(path: Path) -> dict[str, tuple[list[str], tuple[int, int], tuple[int, int], list | None]]:
+    """Of each view of the blueprint in ``path`` with a time range: its contents queries, its time axis's view
+    range and its visible time range on ``sim_time`` [ns], and its scalar axis's range (None: fitted to the
+    data), by view id."""
+    reader = RrdReader(path)
+    (blueprint,) = reader.blueprints()
+    views: dict[str, dict] = {}
+    for chunk in RrdReader(path).stream(store=blueprint).to_chunks():
+        view, _, archetype = chunk.entity_path.rpartition("/")
+        batch = chunk.to_record_batch()
+        for name, key in (("ViewContents:query", "query"), ("TimeAxis:view_range", "axis"),
+                          ("VisibleTimeRanges:ranges", "ranges"), ("ScalarAxis:range", "y")):
+            if name in batch.schema.names:
+                views.setdefault(view, {})[key] = batch.column(name).to_pylist()[-1]
+    return {view: (v.get("query", []), (v["axis"][0]["start"], v["axis"][0]["end"]),
+                   next((r["range"]["start"], r["range"]["end"]) for r in v["ranges"] if r["timeline"] == "sim_time"),
+                   v.get("y"))
+            for view, v in views.items() if "ranges" in v}
+
+
+def test_each_air_tab_shows_the_time_of_its_own_runs(tmp_path_factory):
+    """A V_MCL roll run of 10 s beside a simulated V_MCA's minute: each tab's time series span its own runs
+    (the whole timeline squeezed the roll run into its first sixth), their scalar axes left to fit the data."""
+    points = tmp_path_factory.getbasetemp() / "air-points"
+    air, air_evaluation = _air_point("vmca", points)
+    landing, landing_evaluation = _air_point("vmcl", points)
+    run = tmp_path_factory.mktemp("mixed") / "run"
+    for folder in ("points", "histories"):
+        (run / folder).mkdir(parents=True)
+    RunDirectory(run).write_point(landing, landing_evaluation.history_frame())
+    rrd = fx.write_run(run, [(air, air_evaluation.result)], aircraft=TWIN)
+    ranges = _time_ranges(rrd)
+    roll = landing_evaluation.vmcl.roll_history.t
+    runs = [r.history.t for r in air_evaluation.vmca_dynamic.runs if r.history is not None]
+    expected = {point_path(landing["point_id"]): (roll[0], roll[-1]),
+                point_path(air["point_id"]): (min(t[0] for t in runs), max(t[-1] for t in runs))}
+    assert expected[point_path(air["point_id"])][1] > 4 * roll[-1], "the V_MCA search runs longer than the roll run"
+    for prefix, (first, last) in expected.items():
+        shown = [(axis, visible, y) for query, axis, visible, y in ranges.values()
+                 if any(q.startswith(f"+ {prefix}/") for q in query)]
+        assert len(shown) >= 5, (prefix, shown)  # heading, attitude, rates, controls, thrust (and pedal force)
+        span = (round(first * 1e9), round(last * 1e9))
+        assert all(axis == visible == span and y is None for axis, visible, y in shown), (prefix, span, shown)
 
 
 def test_flighttest_view_opens_the_recording_alone(recording):
