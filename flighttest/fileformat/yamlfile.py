@@ -243,6 +243,56 @@ def _without_tags(root: yaml.Node | None, loc: tuple, missing: bool) -> tuple:
     return tuple(kept)
 
 
+#: What a file has in place of a pydantic type's name (which the user never wrote).
+_KINDS = {dict: "a mapping", list: "a list", str: "text", bool: "true or false", int: "a number", float: "a number"}
+#: The wording of pydantic's type and bound errors (``Input should be ...``), by error type, from its context.
+_EXPECTED = {
+    "dict_type": "expected a mapping ('key: value' lines, or {{key: value}})",
+    "model_type": "expected a mapping ('key: value' lines, or {{key: value}})",
+    "model_attributes_type": "expected a mapping ('key: value' lines, or {{key: value}})",
+    "list_type": "expected a list ('- item' lines, or [a, b])",
+    "tuple_type": "expected a list ('- item' lines, or [a, b])",
+    "string_type": "expected text",
+    "int_type": "expected a whole number",
+    "int_parsing": "expected a whole number",
+    "int_from_float": "expected a whole number",
+    "float_type": "expected a number",
+    "float_parsing": "expected a number",
+    "bool_type": "expected true or false",
+    "bool_parsing": "expected true or false",
+    "literal_error": "expected {expected}",
+    "enum": "expected {expected}",
+    "greater_than": "expected a value greater than {gt}",
+    "greater_than_equal": "expected a value of at least {ge}",
+    "less_than": "expected a value less than {lt}",
+    "less_than_equal": "expected a value of at most {le}",
+    "too_short": "expected at least {min_length} item(s), found {actual_length}",
+    "too_long": "expected at most {max_length} item(s), found {actual_length}",
+}
+
+
+def _wording(err: dict) -> str | None:
+    """``err`` in the words of a file (what to write, what was found), or None to keep pydantic's message."""
+    template = _EXPECTED.get(err["type"])
+    if template is None:
+        return None
+    try:
+        message = template.format(**err.get("ctx", {}))
+    except KeyError:  # a context this pydantic does not give: its own message
+        return None
+    found = err.get("input")
+    if err["type"].startswith("too_") or found is None:
+        return message
+    bound = next((v for k, v in err.get("ctx", {}).items() if k in ("gt", "ge", "lt", "le")), 0)
+    if isinstance(found, str) and bound != 0:  # a quantity's bound is on its SI value
+        message += " in SI units (m, s, kg, N, rad)"
+    if isinstance(found, (dict, list)):
+        return f"{message}, found {_KINDS[type(found)]}"
+    if err["type"] == "string_type" and isinstance(found, (int, float)):
+        return f"{message}, found the number {found!r}: put it in quotes ('{found}') to read it as text"
+    return f"{message}, found {str(found).lower() if isinstance(found, bool) else repr(found)}"
+
+
 def problems_from_validation(exc: ValidationError, file: str, root: yaml.Node | None, prefix: tuple = ()) -> list[Problem]:
     """Turn a pydantic ``ValidationError`` into problems with file, line and field (the field as the
     file writes it: without the tags pydantic adds for a union)."""
@@ -266,6 +316,8 @@ def problems_from_validation(exc: ValidationError, file: str, root: yaml.Node | 
             message = "unknown key (check the spelling; see the documented keys)"
         elif err["type"] == "missing":
             message = "required field is missing"
+        elif (worded := _wording(err)) is not None:
+            message = worded
         elif "input" in err and err["type"] not in ("value_error",) and not isinstance(err["input"], (dict, list)):
             message = f"{message}, found {err['input']!r}"
         problems.append(Problem(file, line_of(root, loc), ".".join(str(p) for p in loc), message))

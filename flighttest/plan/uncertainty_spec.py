@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
 __all__ = ["DistributionSpec", "UncertaintySpec", "MAX_SAMPLES"]
 
@@ -33,7 +33,8 @@ class DistributionSpec(_Model):
 class UncertaintySpec(_Model):
     """The ``uncertainty:`` section as written."""
 
-    samples: int = Field(ge=1, le=MAX_SAMPLES)
-    seed: int = Field(ge=0)
+    # strict: YAML's true is not the seed 1, nor 2.0 a count
+    samples: StrictInt = Field(ge=1, le=MAX_SAMPLES)
+    seed: StrictInt = Field(ge=0)
     points: list[str] | None = None  #: base points by label; None: every V_MCG point
     inputs: dict[str, DistributionSpec] = Field(min_length=1)

@@ -19,7 +19,8 @@ HOSTILE = Path(__file__).resolve().parents[1] / "data" / "hostile"
 #: The corpus, by class of issue 13: file -> (class, line, what the message must say). Every case is
 #: ``flighttest check FILE``: exit 2, the file and line, the remedy, no traceback, no hang, and the
 #: input files left as they were. Classes: 2 hangs, 3 tracebacks, 4 silent misreadings, 5
-#: plausibility, 7 locations (1 and 6, run directories: ``test_run_directories.py``).
+#: plausibility, 7 locations, 10 messages in pydantic's words (1 and 6, run directories:
+#: ``test_run_directories.py``). No case's message is in pydantic's words (:data:`PYDANTIC_WORDS`).
 CASES = {
     "alias-bomb.yaml": (2, 1, "the YAML aliases expand this file"),
     "alias-cycle.yaml": (2, 1, "the YAML aliases expand this file"),
@@ -89,7 +90,26 @@ CASES = {
                                                     "thrust[pressure_altitude][temperature][mach], found 4"),
     "aircraft-configuration-base-name.yaml": (7, 135, "configurations.flaps_15: 'flaps_15' is the name of the base "
                                                       "configuration (base_configuration): rename one of them"),
+    # pydantic's words ("Input should be a valid list", "... instance of PointSpec"): what to write, what was found
+    "points-as-a-mapping.yaml": (10, 6, "points: expected a list ('- item' lines, or [a, b]), found a mapping"),
+    "point-as-text.yaml": (10, 7, "points.0: expected a mapping ('key: value' lines, or {key: value}), found 'vmcg'"),
+    "defaults-as-a-list.yaml": (10, 5, "defaults: expected a mapping ('key: value' lines, or {key: value}), found a list"),
+    "kind-misspelt.yaml": (10, 7, "points.0.kind: expected 'vmcg', 'vmca' or 'vmcl', found 'vmcx'"),
+    "label-as-a-number.yaml": (10, 7, "points.0.label: expected text, found the number 12: put it in quotes ('12')"),
+    "title-as-a-list.yaml": (10, 3, "title: expected text, found a list"),
+    "uncertainty-samples-as-text.yaml": (10, 9, "uncertainty.samples: expected a whole number, found 'many'"),
+    "uncertainty-samples-fractional.yaml": (10, 9, "uncertainty.samples: expected a whole number, found 2.5"),
+    "uncertainty-seed-negative.yaml": (10, 10, "uncertainty.seed: expected a value of at least 0, found -1"),
+    "uncertainty-seed-true.yaml": (4, 10, "uncertainty.seed: expected a whole number, found true"),
+    "uncertainty-inputs-as-a-list.yaml": (10, 11, "uncertainty.inputs: expected a mapping ('key: value' lines, or "
+                                                 "{key: value}), found a list"),
+    "aircraft-rolling-friction-as-a-list.yaml": (10, 33, "gear.rolling_friction: expected a number, found a list"),
+    "aircraft-nose-wheel-misspelt.yaml": (10, 34, "gear.nose_wheel: expected 'fixed' or 'castoring', found 'fixd'"),
+    "aircraft-file-is-a-list.yaml": (10, 2, ": expected a mapping ('key: value' lines, or {key: value}), found a list"),
 }
+
+#: pydantic's own wording, which no message shows: it names Python types and models the file never wrote.
+PYDANTIC_WORDS = re.compile(r"Input should|Field required|validation error|errors\.pydantic\.dev|instance of")
 #: The flown cuts' corpus (issue 23): campaign -> (class, the measured-run file the problem is in, its line
 #: (CSV) or row (Parquet), what the message must say); the campaign names the file at its flight's line.
 #: The files are ``tests/data/flights/cut-01.csv`` with one mistake (``flights/make_hostile_flights.py``).
@@ -169,6 +189,7 @@ def _check_case(name: str, case: tuple, seconds: float, capsys, where: Path | No
     captured = capsys.readouterr()
     err = captured.err
     assert "Traceback" not in err + captured.out
+    assert not PYDANTIC_WORDS.search(err), err
     if where is None:
         where = path if not name.startswith("aircraft-") else HOSTILE / "aircraft" / name.removeprefix("aircraft-")
     assert re.search(rf"^error: {re.escape(str(where))}:{line}: ", err, flags=re.M), err

@@ -1,0 +1,7 @@
+# Hostile corpus (issue 23): a misspelt kind (pydantic's own words: Input should be 'vmcg', 'vmca' or 'vmcl')
+format: flighttest-campaign/1
+title: hostile input
+aircraft: ../../../campaigns/aircraft/twinjet-example.yaml
+defaults: {weight: 60 t, cg: 25 %, t_pd: 1 s, failed_engine: right}
+points:
+  - {kind: vmcx}
