@@ -10,7 +10,10 @@ search's runs (the pilot's reaction as a break, liftoff as a terminal event). A 
 ``plain_python_ms``, is the same with the right-hand side as plain Python (``derivatives.py_func``,
 its force and pilot functions called through numba's dispatcher). Prints medians; the last line is::
 
-    vmcg_search_ms=<median> baseline_ms=<median> ratio=<baseline/ours>
+    vmcg_search_ms=<median> baseline_ms=<median> ratio=<baseline/ours> ns_per_step=<search / steps> runs=<per search>
+
+``ns_per_step`` is the search's median time over its RK4 steps (the rows of its runs' histories less
+one each: a step cut at an event inside it counts once), Python per run included.
 
 Run: ``python benchmarks/bench_vmcg.py [--repeat N]`` (one core: ``taskset -c 0 python ...``).
 """
@@ -31,6 +34,7 @@ from flighttest.core.atmosphere import cas_to_tas
 from flighttest.ground.model import N_STATE, Output, State, derivatives, n_outputs
 from flighttest.ground.parameters import build_model
 from flighttest.ground.search import search_model
+from flighttest.ground.simulate import run_model
 
 AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
 
@@ -104,6 +108,9 @@ def main(argv=None) -> None:
     model = build_model(aircraft, cond, "right_outboard")
     result = search_model(model, cond)  # compile / load the numba cache first
     spans = [(run.summary.V_ef, run.summary.t_end) for run in result.runs]
+    limit, stop = cond.deviation_limit, 2.0 * cond.deviation_limit
+    steps = sum(len(run_model(model, V, deviation_limit=limit, stop_deviation=stop, keep_history=True).history.t) - 1
+                for V, _ in spans)
     fast, slow = compiled_rhs(model), plain_rhs(model)
     for V, t_end in spans[:1]:
         baseline_run(model, fast, V, t_end)  # compile the baseline's right-hand side
@@ -113,7 +120,8 @@ def main(argv=None) -> None:
     plain_ms = _median_ms(lambda: [baseline_run(model, slow, V, t) for V, t in spans], 3)
     print(f"V_MCG = {result.V_mcg:.2f} m/s from {len(spans)} runs")
     print(f"plain_python_ms={plain_ms:.1f} (solve_ivp on the plain-Python right-hand side)")
-    print(f"vmcg_search_ms={ours_ms:.2f} baseline_ms={base_ms:.1f} ratio={base_ms / ours_ms:.1f}")
+    print(f"vmcg_search_ms={ours_ms:.2f} baseline_ms={base_ms:.1f} ratio={base_ms / ours_ms:.1f} "
+          f"ns_per_step={1e6 * ours_ms / steps:.0f} runs={len(spans)}")
 
 
 if __name__ == "__main__":

@@ -18,5 +18,5 @@ __all__ = ["balance_vmcg", "find_vmcg", "simulate_engine_failure", "is_compiled"
 
 def is_compiled() -> bool:
     """Whether the compiled integration of these sources is in the cache (else the first run in a process
-    compiles it, about 2 min of one core; later processes load it in about 1 s)."""
+    compiles it, about 15 s of one core; later processes load it in about 1 s)."""
     return any(cache_dir().glob("**/integrate.integrate-*.nbi"))

@@ -147,12 +147,15 @@ def _hermite_y(state, new, theta, step):
             + (-2 * th3 + 3 * th2) * new[State.Y_E] + (th3 - th2) * dy1)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _record(hist_t, hist_state, hist_outputs, n, t, state, outputs):
-    """Store time, state and outputs as row ``n`` of the history; return the next row."""
+    """Store time, state and outputs as row ``n`` of the history; return the next row (element loops: a
+    slice assignment compiled numba's general broadcasting, a few seconds of a cold start)."""
     hist_t[n] = t
-    hist_state[n, :] = state
-    hist_outputs[n, :] = outputs
+    for j in range(state.shape[0]):
+        hist_state[n, j] = state[j]
+    for j in range(outputs.shape[0]):
+        hist_outputs[n, j] = outputs[j]
     return n + 1
 
 
@@ -361,8 +364,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
             break
     if fault == 0 and departure == 0:
         phase = BEFORE_REACTION if t < t_pd - 1e-9 else (RECOVERY if t_takeover >= 0.0 else FULL_RUDDER)
-        derivatives(t, state, phase, params, tables, k1, outputs)
-        outputs_start[:] = outputs
+        derivatives(t, state, phase, params, tables, k1, outputs_start)
         if record:
             n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
     return (ended, d_max, t_dmax, x_dmax, d_gear, t, outputs_start[Output.V_A], n_rec, t_parallel, t_recovered,

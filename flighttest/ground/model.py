@@ -69,7 +69,7 @@ def n_outputs(n_engines: int) -> int:
     return Output.THRUST + n_engines
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def derivatives(t, state, phase, params, tables, d_state, outputs):
     """Write d(state)/dt into ``d_state`` and the outputs (:class:`Output`) into ``outputs``.
 
@@ -88,8 +88,8 @@ def derivatives(t, state, phase, params, tables, d_state, outputs):
     d_state, outputs : ndarray
         Receive the derivative (per second) and the outputs.
 
-    Inlined into its callers (the RK4 stages call it four times a step): called, every array of
-    ``tables`` is reference-counted at each call, which cost 15 % of a V_MCG search.
+    Compiled once and called by the integrator, the trim and the benchmark (not inlined into each
+    of its seven call sites, which compiled the whole force tree seven times: issue 24).
 
     The surface rows of ``d_state`` are the lags' rates (command - deflection) / T, for an
     integrator that wants them (``solve_ivp`` in the benchmark); the simulation's own integrator

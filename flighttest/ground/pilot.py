@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 from ..core.technique import AILERON_LAWS, ELEVATOR_LAWS, RECOVERY_LAWS, RUDDER_INPUTS
@@ -60,7 +61,9 @@ FORWARD_STICK = ELEVATOR_LAWS.index("forward_stick")
 NEUTRAL_AILERON = AILERON_LAWS.index("neutral")
 TRACK_CENTERLINE = RECOVERY_LAWS.index("track_centerline")
 #: The pilot's phases: before the reaction (t < t_pd), full rudder (t_pd <= t < t1), recovery (t >= t1).
-BEFORE_REACTION, FULL_RUDDER, RECOVERY = 0, 1, 2
+#: NumPy integers, which numba types as int64 and not as literals: a literal phase at a call would compile
+#: :func:`flighttest.ground.model.derivatives` once more for that value (issue 24).
+BEFORE_REACTION, FULL_RUDDER, RECOVERY = np.int64(0), np.int64(1), np.int64(2)
 
 
 @njit(cache=True, inline="always")

@@ -8,6 +8,7 @@ from __future__ import annotations
 from numba import njit
 
 from .model import N_STATE, Output, State, derivatives
+from .pilot import BEFORE_REACTION
 
 __all__ = ["steady_elevator", "crosswind_trim"]
 
@@ -16,7 +17,7 @@ __all__ = ["steady_elevator", "crosswind_trim"]
 def steady_elevator(state, params, tables, d_state, outputs):
     """The elevator the pilot holds at ``state`` before the cut (its command, settled) [rad]."""
     state[State.DELTA_E] = 0.0
-    derivatives(0.0, state, 0, params, tables, d_state, outputs)
+    derivatives(0.0, state, BEFORE_REACTION, params, tables, d_state, outputs)
     return outputs[Output.ELEVATOR_COMMAND]
 
 
@@ -28,7 +29,7 @@ def _trim_residual(params, tables, V_k0, delta_r, psi, state, d_state, outputs):
         state[j] = 0.0
     state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, psi, delta_r
     state[State.DELTA_E] = steady_elevator(state, params, tables, d_state, outputs)
-    derivatives(0.0, state, 0, params, tables, d_state, outputs)
+    derivatives(0.0, state, BEFORE_REACTION, params, tables, d_state, outputs)
     return d_state[State.CHI], d_state[State.R]
 
 

@@ -3,7 +3,7 @@
 The V_MCG ground model (:mod:`flighttest.ground`) and the simulated V_MCA's air model
 (:mod:`flighttest.air.dynamic`) are compiled with numba and cached on disk, keyed by their source.
 When a cache is cold (after an install or a change of the physics) the first call compiles the model,
-about 2 min of one core for the ground model and 30 s for the air model: every worker process would
+about 15 s of one core for the ground model and 30 s for the air model: every worker process would
 do it at once. So the run compiles each cold model once in the parent, before the workers start, and
 says so on the progress stream; each worker then loads it (about 1 s) before its first point.
 """
@@ -85,7 +85,7 @@ def compile_models(aircraft: Aircraft, points: Sequence[TestPoint], stream=None)
     from ..air.dynamic import is_compiled as air_is_compiled
     from ..ground import is_compiled as ground_is_compiled
 
-    models = (("the V_MCG ground model", "about 2 min", any(p.kind == "vmcg" for p in points), ground_is_compiled,
+    models = (("the V_MCG ground model", "about 15 s", any(p.kind == "vmcg" for p in points), ground_is_compiled,
                _warm_ground_model),
               ("the simulated V_MCA's air model", "about 30 s", needs_air_model(aircraft, points) is not None,
                air_is_compiled, warm_air_model))
