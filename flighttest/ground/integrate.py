@@ -330,7 +330,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
                             t_new, ended = t_ev, 0
         # Liftoff when the airspeed reaches V_R.
         if ended == 2:
-            Va0 = airflow(state[State.V_K], chi0, state[State.PSI], params)[0]
+            Va0 = outputs_start[Output.V_A]  # airflow() at the step's start, where the derivative took it
             Va1 = airflow(new[State.V_K], new[State.CHI], new[State.PSI], params)[0]
             if Va1 >= params.rotation_speed_tas:
                 theta = (params.rotation_speed_tas - Va0) / (Va1 - Va0) if Va1 > Va0 else 1.0
