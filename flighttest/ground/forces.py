@@ -136,7 +136,7 @@ def thrust_loads(t, V_a, q, params, tables, thrust):
     above the CG [m].
     """
     engine_lateral, engine_thrust_height = tables.engine_lateral, tables.engine_thrust_height
-    cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
+    cphi, sphi = params.cos_thrust_angle, params.sin_thrust_angle
     T_sum = 0.0
     N_T = 0.0
     L_T = 0.0
@@ -279,7 +279,7 @@ def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, 
     """
     q, D, C, lift, L_A, N_A = aerodynamics(V_a, beta, r, delta_r, delta_a, params)
     T_sum, L_T, M_T, N_T = thrust_loads(t, V_a, q, params, tables, thrust)
-    cphi, sphi = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
+    cphi, sphi = params.cos_thrust_angle, params.sin_thrust_angle
     # eq. 3 with the airflow at beta, eq. 7: aerodynamic and thrust forces in body axes
     F_x = -D * math.cos(beta) + T_sum * cphi
     F_y = -D * math.sin(beta) + C

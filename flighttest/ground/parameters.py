@@ -11,6 +11,7 @@ direction. Symbols are those of HUANG 2011 and ``docs/nomenclature.md``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, NamedTuple, get_type_hints
 
@@ -70,7 +71,10 @@ class GroundParameters(NamedTuple):
     static_thrust: float  #: T_0, static thrust of one engine at this density [N]
     speed_lapse: float  #: k_1 of T_i0 = T_0 (1 + k_1 V_a + k_2 V_a^2) [s/m]
     speed_lapse_2: float  #: k_2 [s^2/m^2]
-    thrust_angle: float  #: phi_T, thrust line nose up [rad] (eq. 7)
+    #: cos and sin of phi_T, the thrust line nose up (eq. 7): taken once per point, not four times per
+    #: RK4 step (the compiled derivative is called, and cannot hoist them out of the integrator's loop)
+    cos_thrust_angle: float
+    sin_thrust_angle: float
     spool_down_time_constant: float  #: T_p of eq. 25 [s]
     windmill_drag_coefficient: float  #: C_D,eng, windmilling drag of the failed engine on wing area [-]
     rudder_time_constant: float  #: T_r [s] (Fig. 3)
@@ -230,7 +234,8 @@ def build_model(aircraft: Aircraft, conditions: GroundConditions, failed_engine:
         static_thrust=thrust.static_thrust,
         speed_lapse=thrust.speed_lapse,
         speed_lapse_2=thrust.speed_lapse_2,
-        thrust_angle=prop.installation_angle,
+        cos_thrust_angle=math.cos(prop.installation_angle),
+        sin_thrust_angle=math.sin(prop.installation_angle),
         spool_down_time_constant=_first(conditions.spool_down_time_constant, prop.spool_down_time_constant,
                                         0.0),  # 0: unused, the table applies
         windmill_drag_coefficient=prop.windmill_coefficient(g.wing_area),
