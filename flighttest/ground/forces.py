@@ -151,7 +151,7 @@ def thrust_loads(t, V_a, q, params, tables, thrust):
     return T_sum, L_T, M_T, N_T
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def tire_side_force_ratio(slip, tire_slip, tire_K):
     """F_y / N [-] of a wheel at slip angle ``slip`` [rad]: -K(|slip|) slip, saturated past the table.
 

@@ -69,7 +69,7 @@ def n_outputs(n_engines: int) -> int:
     return Output.THRUST + n_engines
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def derivatives(t, state, phase, params, tables, d_state, outputs):
     """Write d(state)/dt into ``d_state`` and the outputs (:class:`Output`) into ``outputs``.
 

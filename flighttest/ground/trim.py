@@ -13,7 +13,7 @@ from .pilot import BEFORE_REACTION
 __all__ = ["steady_elevator", "crosswind_trim"]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def steady_elevator(state, params, tables, d_state, outputs):
     """The elevator the pilot holds at ``state`` before the cut (its command, settled) [rad]."""
     state[State.DELTA_E] = 0.0
@@ -21,7 +21,7 @@ def steady_elevator(state, params, tables, d_state, outputs):
     return outputs[Output.ELEVATOR_COMMAND]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _trim_residual(params, tables, V_k0, delta_r, psi, state, d_state, outputs):
     """Track and yaw accelerations (d chi/dt, dr/dt) on the centerline at ``V_k0`` with the rudder
     ``delta_r`` and heading ``psi`` held, all engines running, the elevator at its steady command."""
@@ -33,7 +33,7 @@ def _trim_residual(params, tables, V_k0, delta_r, psi, state, d_state, outputs):
     return d_state[State.CHI], d_state[State.R]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def crosswind_trim(params, tables, V_k0, state, d_state, outputs):
     """Rudder [rad] and heading [rad] that hold the all-engines run straight on the centerline (chi = 0,
     r = 0) at path speed ``V_k0`` [m/s]: Newton's method on :func:`_trim_residual`, forward-difference
