@@ -17,6 +17,9 @@ pilot's t1, completed recovery and liftoff are located inside their step.
 A departure (a main wheel off the runway, the path sideslip beyond the tire data, a yaw rate beyond
 2 rad/s, the airplane stopped) ends the run as an outcome with its reason (:data:`DEPARTURES`); a
 non-finite state or an outgrown buffer is a numerical fault (:data:`FAULTS`) that the caller raises.
+The compiled functions use NumPy's error model: a division by zero gives an infinity or a NaN (a
+non-finite state is that fault) instead of raising, which keeps a zero check and an exception path out
+of every division (about 8 % of a step; the results are the same to the bit).
 The step ``dt`` is a parameter (default ``simulate.DT`` = 0.04 s: V_MCG within 0.005 m/s, d_max
 within 5 mm of a 5 ms step on both example airplanes); the step-size convergence is tested in
 ``tests/unit/test_ground_numerics.py``.
@@ -61,7 +64,7 @@ YAW_RATE_MAX = 2.0
 TIRE_MODE_STEP = 1.4
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _spool_settled(params, spool_time, spool_fraction, log_settled):
     """Time [s] after the cut from which the failed engine's remaining transient is below SETTLED.
 
@@ -79,7 +82,7 @@ def _spool_settled(params, spool_time, spool_fraction, log_settled):
     return spool_time[n - 1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _ramp_time(params):
     """Longest time [s] the ramp command takes from its pre-failure value to full rudder (0 for a step)."""
     if params.rudder_input != RAMP:
@@ -87,7 +90,7 @@ def _ramp_time(params):
     return (params.rudder_limit + abs(params.rudder_trim)) / params.rudder_rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _fault(state):
     """1 if a state of ``state`` is not finite, else 0 (:data:`FAULTS`)."""
     for j in range(N_STATE):
@@ -147,16 +150,19 @@ def _hermite_y(state, new, theta, step):
             + (-2 * th3 + 3 * th2) * new[State.Y_E] + (th3 - th2) * dy1)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _record(hist_t, hist_state, hist_outputs, n, t, state, outputs):
-    """Store time, state and outputs as row ``n`` of the history; return the next row."""
+    """Store time, state and outputs as row ``n`` of the history; return the next row (element loops: a
+    slice assignment compiled numba's general broadcasting, a few seconds of a cold start)."""
     hist_t[n] = t
-    hist_state[n, :] = state
-    hist_outputs[n, :] = outputs
+    for j in range(state.shape[0]):
+        hist_state[n, j] = state[j]
+    for j in range(outputs.shape[0]):
+        hist_outputs[n, j] = outputs[j]
     return n + 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, tables, record, hist_t, hist_state,
               hist_outputs):
     """Integrate one run from the cut at path speed ``V_k0`` [m/s] and heading ``psi0`` [rad].
@@ -327,7 +333,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
                             t_new, ended = t_ev, 0
         # Liftoff when the airspeed reaches V_R.
         if ended == 2:
-            Va0 = airflow(state[State.V_K], chi0, state[State.PSI], params)[0]
+            Va0 = outputs_start[Output.V_A]  # airflow() at the step's start, where the derivative took it
             Va1 = airflow(new[State.V_K], new[State.CHI], new[State.PSI], params)[0]
             if Va1 >= params.rotation_speed_tas:
                 theta = (params.rotation_speed_tas - Va0) / (Va1 - Va0) if Va1 > Va0 else 1.0
@@ -361,8 +367,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
             break
     if fault == 0 and departure == 0:
         phase = BEFORE_REACTION if t < t_pd - 1e-9 else (RECOVERY if t_takeover >= 0.0 else FULL_RUDDER)
-        derivatives(t, state, phase, params, tables, k1, outputs)
-        outputs_start[:] = outputs
+        derivatives(t, state, phase, params, tables, k1, outputs_start)
         if record:
             n_rec = _record(hist_t, hist_state, hist_outputs, n_rec, t, state, outputs_start)
     return (ended, d_max, t_dmax, x_dmax, d_gear, t, outputs_start[Output.V_A], n_rec, t_parallel, t_recovered,
