@@ -352,6 +352,6 @@ def tag_problems(text: str, file: str) -> list[Problem]:
 
 def yaml11_hint(problem: Problem) -> Problem:
     """YAML 1.1 reads ``no``, ``yes``, ``on``, ``off`` as booleans: say so where that bites."""
-    if problem.message.endswith(("found False", "found True")):
+    if problem.message.lower().endswith(("found false", "found true")):  # (as the file writes it, or Python)
         return dataclasses.replace(problem, message=problem.message + " (YAML reads yes/no/on/off as true/false: quote the word)")
     return problem
