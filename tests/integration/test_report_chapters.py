@@ -79,6 +79,8 @@ def test_no_none_and_no_column_names_in_a_rendered_report(tmp_path, make):
     assert not re.search(r"\bby\s+and\b", text)  # a pivot heading with no row factor
     assert not re.search(r"[a-z]{2}\.[A-Z][a-z]", text)  # sentences run together by a template's trimmed line
     assert not re.search(r"\.\s+\.", text)  # the aircraft's description ended twice ("Table 1. . Each value")
+    # a cell that starts with punctuation has lost its first part (25.149(c) of a campaign without V_MCA points)
+    assert not re.search(r"<td>\s*[;,.]", html)
     # a list item with a heading and nothing after it (the method's pilot laws of a run without V_MCG points)
     assert not re.search(r"<li><strong>[^<]*</strong>:\s*</li>", html)
     # a campaign key quoted as code (``elevator_law: forward_stick``) names what the user writes
