@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from flighttest import GroundConditions, load_aircraft
+from flighttest.aircraft.pilot import Pilot
 from flighttest.core.atmosphere import tas_to_cas
 from flighttest.errors import InputNotice
 from flighttest.ground import find_vmcg, simulate_engine_failure
@@ -55,6 +56,21 @@ def test_completed_recovery_is_the_first_return_to_parallel_after_settling(aircr
     assert g.t_recovered < 5.0
     assert g.d_max_live < 0.5 and g.governing_side == "failed"
     assert math.degrees(result.peaks.heading) < 8.0  # 25.8 deg with the swing counted
+
+
+def test_recovery_needs_the_rudder_that_stops_the_yaw_within_reach():
+    # The twin jet on a wet runway (factor 0.3) at t_pd 0, with the faster 0.7 s / 0.4 s loops the recovery
+    # pilot first had: the path came back parallel at 1.8 s, 0.16 m off, while the failed engine still spooled
+    # down, and with its thrust gone full rudder could not hold the airplane (16.9 m). A recovery counted on the
+    # pilot's command (which eases on purpose) reported V_MCG 44.0 m/s and the run at + 1 kt exceeded the limit.
+    twin = load_aircraft(AIRCRAFT_DIR / "twinjet.yaml")  # (no pilot: section)
+    assert twin.pilot is None
+    fast = twin.model_copy(update=dict(pilot=Pilot(aim_time="4 s", track_time_constant="0.7 s", yaw_rate_time_constant="0.4 s")))
+    point = GroundConditions(mass=70_000.0, cg=0.25, t_pd=0.0, failed_engine="right", runway_friction_factor=0.3)
+    result = find_vmcg(fast, point, peaks=False)
+    assert result.status == "ok" and result.V_mcg > 44.5
+    s = simulate_engine_failure(fast, point, result.V_mcg + KNOT, end="rotation", keep_history=False).summary
+    assert s.outcome == "recovered" and s.toward_failed_max <= point.deviation_limit
 
 
 def test_peaks_are_those_up_to_completed_recovery(aircraft, cond):
