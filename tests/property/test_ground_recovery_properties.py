@@ -49,7 +49,9 @@ def test_continued_runs_just_above_vmcg_stay_within_the_limit_on_both_sides(whic
     if result.status != "ok":
         return
     s = simulate_engine_failure(aircraft, point, result.V_mcg + KNOT, end="rotation", keep_history=False).summary
-    assert s.outcome == "recovered" and s.departure == ""
+    # recovered, or lifted off before the path was parallel again (the ground run ended within the limit: a
+    # random search found the JSBSim A320 at t_pd 1.65 s, 11.5 kt, so at V_MCG + 1 kt, 7.44 m off at liftoff)
+    assert s.outcome in ("recovered", "not_parallel") and s.departure == ""
     assert s.ended_by == "liftoff"
     assert s.toward_failed_max <= point.deviation_limit + 1e-9
     assert s.toward_live_max <= point.deviation_limit + 1e-9
