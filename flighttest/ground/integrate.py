@@ -175,8 +175,9 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
     t1 (the pilot's phase 2, :mod:`flighttest.ground.pilot`) is the first step start at or after the
     settling time at which neither the path nor the yaw rate points toward the failed engine. Recovery
     is completed at t1 with ``hold_full_rudder``; with ``track_centerline`` at the first return of the
-    path to parallel at or after t1 and the settling time with control to spare (:func:`_margin`). A liftoff after the path was parallel, or with a path that never pointed toward the
-    failed engine, completes it too (:mod:`flighttest.ground.simulate`).
+    path to parallel at or after t1 and the settling time with control to spare (:func:`_margin`). A
+    liftoff after the path was parallel, or with a path that never pointed toward the failed engine,
+    completes it too (:mod:`flighttest.ground.simulate`).
 
     Returns
     -------

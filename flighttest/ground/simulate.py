@@ -22,13 +22,14 @@ is the first instant at which
 The pilot holds full rudder until HUANG's t1 (:mod:`flighttest.ground.pilot`). Recovery is
 *completed* at the first return of the path to parallel (either way) at or after t1 and the settling
 time with control to spare: the rudder that would stop the yaw acceleration there,
-delta_r - I_z dr/dt / (q S b C_n_dr), within full rudder (on a slippery runway the path can
-come back parallel while the engine's thrust still decays, and full rudder then cannot hold it): at t1 itself when the path came back parallel in the step that ends there. With
-``hold_full_rudder`` (no return is flown, the rudder stays full) it is completed at t1, after the
-settling time with neither the path nor the nose toward the failed engine. The yaw acceleration
-itself is no condition (issue 12 had it): from t1 the pilot eases the rudder on purpose, which turns
-the yaw acceleration toward the failed engine; the rudder that would stop it is. The run continued to V_R checks what follows. Liftoff at V_R
-after the path was parallel, or with a path that never pointed toward the failed engine, completes
+delta_r - I_z dr/dt / (q S b C_n_dr), within full rudder (on a slippery runway the path can come
+back parallel while the engine's thrust still decays, and full rudder then cannot hold it); at t1
+itself when the path came back parallel in the step that ends there. With ``hold_full_rudder`` (no
+return is flown, the rudder stays full) it is completed at t1, after the settling time with neither
+the path nor the nose toward the failed engine. The yaw acceleration itself is no condition (issue 12
+had it): from t1 the pilot eases the rudder on purpose, which turns the yaw acceleration toward the
+failed engine; the rudder that would stop it is. The run continued to V_R checks what follows.
+Liftoff at V_R after the path was parallel, or with a path that never pointed toward the failed engine, completes
 the recovery too (the ground run is over).
 
 d_max is the largest deviation of the CG (and of the outermost main wheel on the failed side)

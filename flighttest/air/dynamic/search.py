@@ -4,8 +4,9 @@ The search, made robust as the V_MCG search (:mod:`flighttest.ground.search`): a
 it is ``recovered`` (:mod:`flighttest.air.dynamic.simulate`). From ``V_top`` (the static V_MCA or the
 stall speed, whichever is higher, plus :data:`TOP_MARGIN`; within the thrust data; raised by
 :data:`TOP_MARGIN` up to :data:`TOP_RAISES` times while the failure is not recovered there: a long
-reaction delay can put the simulated V_MCA far above the static one) the speed is scanned downward in steps of ``scan_step`` to the first failure, and the interval between it and the
-last pass is bisected to ``tolerance``. Every speed of the scan above the reported V_MCA was flown and
+reaction delay can put the simulated V_MCA far above the static one) the speed is scanned downward
+in steps of ``scan_step`` to the first failure, and the interval between it and the last pass is
+bisected to ``tolerance``. Every speed of the scan above the reported V_MCA was flown and
 recovered: a failure just above V_MCA could hide only inside one scan step (0.5 m/s by default), and
 the tests fly a fine grid above the reported V_MCA to check there is none. A failure at the highest ``V_top``
 is ``not_demonstrable`` (control is not shown at any speed searched); recoveries all the way down to
