@@ -41,7 +41,7 @@ AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "hua
 
 def compiled_rhs(model):
     """The model's right-hand side as one compiled function of (t, state, reacted)."""
-    params, tables = model.params, model.tables
+    params, tables = model.params, model.packed
     n_out = n_outputs(len(model.engine_names))
 
     @njit
@@ -55,7 +55,7 @@ def compiled_rhs(model):
 
 def plain_rhs(model):
     """The model's right-hand side in plain Python (its kernels through numba's dispatcher)."""
-    params, tables, rhs_py = model.params, model.tables, derivatives.py_func
+    params, tables, rhs_py = model.params, model.packed, derivatives.py_func
     out = np.zeros(n_outputs(len(model.engine_names)))
 
     def rhs(t, s, reacted):
@@ -77,7 +77,7 @@ def baseline_run(model, rhs, V_ef: float, t_end: float) -> float:
     s0 = np.zeros(N_STATE)
     s0[State.V_K] = float(cas_to_tas(V_ef, model.atmosphere))
     out = np.zeros(n_outputs(len(model.engine_names)))
-    derivatives(0.0, s0, False, params, model.tables, np.zeros(N_STATE), out)
+    derivatives(0.0, s0, False, params, model.packed, np.zeros(N_STATE), out)
     s0[State.DELTA_E] = out[Output.ELEVATOR_COMMAND]
     y_max = 0.0
     t0, s = 0.0, s0

@@ -118,7 +118,7 @@ def _settling(aircraft: Aircraft, conditions: GroundConditions, engine: str) -> 
 
     model = build_model(aircraft, conditions, engine)
     p, log_settled = model.params, math.log(1.0 / SETTLED)
-    return (float(_spool_settled(p, model.tables.spool_time, model.tables.spool_fraction, log_settled)),
+    return (float(_spool_settled(p, model.packed, log_settled)),
             conditions.t_pd + float(_ramp_time(p)) + max(p.rudder_time_constant, p.aileron_time_constant) * log_settled)
 
 

@@ -89,8 +89,8 @@ def balance_residual(model: GroundModel, V_a: float, method: str = "aero_thrust"
     side = params.rudder_sign
     q = 0.5 * params.air_density * V_a * V_a
     qSb = q * params.wing_area * params.span
-    tables = model.tables
-    delta_r = side * full_rudder(q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    tables = model.packed
+    delta_r = side * full_rudder(q, params, tables)
     thrust = np.zeros(len(model.engine_names))
 
     def loads(beta, delta_a, delta_e, on_wheels):

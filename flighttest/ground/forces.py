@@ -2,12 +2,12 @@
 
 Body axes x forward, y right, z down, origin at the CG; moments L, M, N about x, y, z. The
 functions take the :class:`~flighttest.ground.parameters.GroundParameters` of a point (and the
-tables they read) and return plain floats (or a :class:`Loads`), so that the equations of motion
+tables they read, :class:`~flighttest.ground.packed.PackedTables`) and return plain floats (or a :class:`Loads`), so that the equations of motion
 (:mod:`flighttest.ground.model`) and the balance method (:mod:`flighttest.ground.balance`) sum
 the same forces without allocating. :func:`forces_and_moments` is that one sum.
 
 The small functions are inlined into their callers by numba (``inline="always"``): the
-parameters are a named tuple that a compiled call would copy, and the arrays a call passes are
+parameters are a named tuple that a compiled call would copy, and the array a call passes is
 reference-counted: called, not inlined, they made the derivative take 1.8 times as long.
 """
 
@@ -19,9 +19,10 @@ from typing import NamedTuple
 from numba import njit
 
 from ..core.technique import ENGINE_FAILURES
+from .packed import interpolate
 
-__all__ = ["airflow", "aerodynamics", "table_value", "spool_down_remaining", "engine_thrust", "thrust_loads", "tire_side_force_ratio", "gear_loads",
-           "Loads", "forces_and_moments"]
+__all__ = ["airflow", "aerodynamics", "spool_down_remaining", "available_thrust", "scaled_thrust", "engine_thrust",
+           "thrust_loads", "tire_side_force_ratio", "gear_loads", "Loads", "forces_and_moments"]
 
 #: Law index of a throttle chop to idle (compile-time constant).
 IDLE = ENGINE_FAILURES.index("idle")
@@ -67,112 +68,106 @@ def aerodynamics(V_a, beta, r, delta_r, delta_a, params):
 
 
 @njit(cache=True, inline="always")
-def table_value(x, table):
-    """Linear interpolation at ``x`` in ``table`` = n ascending abscissae, then the n values; the end
-    values beyond them (callers make sure they are not needed there,
-    :func:`flighttest.core.thrust.ground_run_thrust`)."""
-    n = table.shape[0] // 2
-    if x >= table[n - 1]:
-        return table[2 * n - 1]
-    if x <= table[0]:
-        return table[n]
-    j = 0
-    while table[j + 1] <= x:
-        j += 1
-    return table[n + j] + (x - table[j]) / (table[j + 1] - table[j]) * (table[n + j + 1] - table[n + j])
-
-
-@njit(cache=True, inline="always")
-def spool_down_remaining(t, params, spool_time, spool_fraction):
+def spool_down_remaining(t, params, tables):
     """Fraction of the failed engine's thrust transient left at ``t`` [s] after the cut [-].
 
-    exp(-t / T_p) (HUANG 2011 eq. 25), or the aircraft's table (``spool_time`` [s],
-    ``spool_fraction`` [-]; empty: the time constant) interpolated linearly and held past its end.
+    exp(-t / T_p) (HUANG 2011 eq. 25), or the aircraft's spool-down table (``tables.spool``, from
+    t = 0) interpolated linearly and held past its end.
     """
-    n = spool_time.shape[0]
-    if n == 0:
+    if tables.n_spool == 0:
         return math.exp(-t / params.spool_down_time_constant)
-    if t >= spool_time[n - 1]:
-        return spool_fraction[n - 1]
-    j = 0
-    while spool_time[j + 1] <= t:
-        j += 1
-    w = (t - spool_time[j]) / (spool_time[j + 1] - spool_time[j])
-    return spool_fraction[j] + w * (spool_fraction[j + 1] - spool_fraction[j])
+    return interpolate(t, tables.data, tables.spool, tables.n_spool)
 
 
 @njit(cache=True, inline="always")
-def engine_thrust(i, t, V_a, q, params, tables):
-    """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag).
+def available_thrust(V_a, params, tables):
+    """Available thrust of one engine [N] at airspeed ``V_a`` [m/s], before its engine's scale.
 
-    ``V_a`` airspeed [m/s], ``q`` dynamic pressure [Pa]. Available thrust
-    T_i0(V_a) = s_i T0 (1 + k1 V_a + k2 V_a^2), not below zero, or s_i times the point's table
-    ``tables.thrust_table`` (speeds [m/s], then thrusts [N]) when it is not empty (:mod:`flighttest.core.thrust`;
-    :func:`~flighttest.ground.parameters.build_model` checks that it covers the run); s_i the engine's
-    thrust scale (``tables.thrust_scale``). The failed engine decays from T_i0 toward its end state T_end with
-    the remaining fraction f(t) of :func:`spool_down_remaining` (HUANG 2011 eq. 25 generalised):
-    T = T_end + (T_i0 - T_end) f(t), T_end = -C_D,wm q S (``fuel_cut``: windmilling drag) or the
-    idle thrust (``idle``: throttle chop).
+    T_0 (1 + k1 V_a + k2 V_a^2), not below zero, or the point's table ``tables.thrust_table``
+    when it is not empty (:mod:`flighttest.core.thrust`; :func:`~flighttest.ground.parameters.build_model`
+    checks that it covers the run).
     """
+    if tables.n_thrust_table:
+        return interpolate(V_a, tables.data, tables.thrust_table, tables.n_thrust_table)
     lapse = 1.0 + params.speed_lapse * V_a + params.speed_lapse_2 * V_a * V_a
-    available = (table_value(V_a, tables.thrust_table) if tables.thrust_table.shape[0]
-                 else params.static_thrust * max(lapse, 0.0))
-    scaled = tables.thrust_scale[i] * available
+    return params.static_thrust * max(lapse, 0.0)
+
+
+@njit(cache=True, inline="always")
+def scaled_thrust(i, available, t, q, params, tables):
+    """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut (negative: windmilling drag), from
+    the ``available`` thrust of one engine [N] (:func:`available_thrust`) at dynamic pressure ``q`` [Pa].
+
+    T_i0 = s_i ``available``, s_i the engine's thrust scale (``tables.thrust_scale``). The failed
+    engine decays from T_i0 toward its end state T_end with the remaining fraction f(t) of
+    :func:`spool_down_remaining` (HUANG 2011 eq. 25 generalised): T = T_end + (T_i0 - T_end) f(t),
+    T_end = -C_D,wm q S (``fuel_cut``: windmilling drag) or the idle thrust (``idle``: throttle chop).
+    """
+    scaled = tables.data[tables.thrust_scale + i] * available
     if i != params.failed_engine:
         return scaled
     if params.engine_failure == IDLE:
         end = params.idle_thrust
     else:
         end = -params.windmill_drag_coefficient * q * params.wing_area
-    return end + (scaled - end) * spool_down_remaining(t, params, tables.spool_time, tables.spool_fraction)
+    return end + (scaled - end) * spool_down_remaining(t, params, tables)
+
+
+@njit(cache=True, inline="always")
+def engine_thrust(i, t, V_a, q, params, tables):
+    """Thrust of engine ``i`` [N] at time ``t`` [s] after the cut, airspeed ``V_a`` [m/s] and dynamic
+    pressure ``q`` [Pa] (:func:`scaled_thrust` of the :func:`available_thrust`)."""
+    return scaled_thrust(i, available_thrust(V_a, params, tables), t, q, params, tables)
 
 
 @njit(cache=True, inline="always")
 def thrust_loads(t, V_a, q, params, tables, thrust):
     """Thrust of each engine into ``thrust`` [N]; returns their sum [N] and moments L_T, M_T, N_T [N m].
 
-    HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at
-    ``tables.engine_lateral[i]`` (y_Ti, right positive) and ``tables.engine_thrust_height[i]`` (l_T)
-    above the CG [m].
+    HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at y_Ti
+    (``tables.engine_lateral``, right positive) and l_T (``tables.engine_thrust_height``) above the
+    CG [m]. The available thrust is one engine's, taken once (:func:`engine_thrust`).
     """
-    engine_lateral, engine_thrust_height = tables.engine_lateral, tables.engine_thrust_height
+    data = tables.data
     cphi, sphi = params.cos_thrust_angle, params.sin_thrust_angle
+    available = available_thrust(V_a, params, tables)
     T_sum = 0.0
     N_T = 0.0
     L_T = 0.0
     M_T = 0.0
-    for i in range(engine_lateral.shape[0]):
-        T_i = engine_thrust(i, t, V_a, q, params, tables)
+    for i in range(tables.n_engines):
+        T_i = scaled_thrust(i, available, t, q, params, tables)
+        y_T = data[tables.engine_lateral + i]
         thrust[i] = T_i
         T_sum += T_i
-        N_T -= T_i * engine_lateral[i] * cphi
-        L_T -= T_i * engine_lateral[i] * sphi
-        M_T -= T_i * engine_thrust_height[i] * cphi
+        N_T -= T_i * y_T * cphi
+        L_T -= T_i * y_T * sphi
+        M_T -= T_i * data[tables.engine_thrust_height + i] * cphi
     return T_sum, L_T, M_T, N_T
 
 
-@njit(cache=True, error_model="numpy")
-def tire_side_force_ratio(slip, tire_slip, tire_K):
+@njit(cache=True, inline="always")
+def tire_side_force_ratio(slip, tables):
     """F_y / N [-] of a wheel at slip angle ``slip`` [rad]: -K(|slip|) slip, saturated past the table.
 
-    HUANG 2011 eqs 15-17 (F_y = -K beta N) with K(beta) tabulated (Fig. 2): ``tire_slip`` [rad],
-    ascending from 0, and ``tire_K`` [1/rad]. The force opposes the slip.
+    HUANG 2011 eqs 15-17 (F_y = -K beta N) with K(beta) tabulated (Fig. 2): ``tables.tire``, slip
+    angles [rad] ascending from 0, then K [1/rad]. The force opposes the slip.
     """
+    data, at, n = tables.data, tables.tire, tables.n_tire
     a = abs(slip)
-    n = tire_slip.shape[0]
-    if a >= tire_slip[n - 1]:
-        ratio = tire_K[n - 1] * tire_slip[n - 1]
+    if a >= data[at + n - 1]:
+        ratio = data[at + 2 * n - 1] * data[at + n - 1]
     else:
-        j = 0
-        while tire_slip[j + 1] <= a:
+        j = at
+        while data[j + 1] <= a:
             j += 1
-        w = (a - tire_slip[j]) / (tire_slip[j + 1] - tire_slip[j])
-        ratio = (tire_K[j] + w * (tire_K[j + 1] - tire_K[j])) * a
+        w = (a - data[j]) / (data[j + 1] - data[j])
+        ratio = (data[j + n] + w * (data[j + n + 1] - data[j + n])) * a
     return -ratio if slip > 0.0 else ratio
 
 
 @njit(cache=True, inline="always")
-def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e, params, tire_slip, tire_K):
+def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e, params, tables):
     """Wheel loads and tire forces from the vertical, roll and pitch balances (HUANG 2011 eqs 13-18).
 
     Once the slip angle of each wheel is known from the kinematics (eqs 15-17), every friction
@@ -194,8 +189,8 @@ def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e
         Pitching moment per radian of elevator [N m/rad].
     delta_e : float
         Elevator deflection [rad] (the pilot's, :func:`flighttest.ground.pilot.elevator_command`).
-    tire_slip, tire_K : ndarray
-        The tire table: slip angles [rad] and K [1/rad] (:func:`tire_side_force_ratio`).
+    tables : PackedTables
+        The point's tables; the tire's (:func:`tire_side_force_ratio`).
 
     Returns
     -------
@@ -206,11 +201,11 @@ def gear_loads(V_k, beta_k, r, wheel_load, L_applied, M_applied_0, M_de, delta_e
     h, mu = params.cg_height, params.rolling_friction
     cb, sb = V_k * math.cos(beta_k), V_k * math.sin(beta_k)
     # eqs 15-16: main wheels at (-x_m, -/+ y_m); eq. 17: nose wheel at (x_n, 0), delta_n = 0.
-    c_L = tire_side_force_ratio(math.atan2(sb - xm * r, cb + ym * r), tire_slip, tire_K)
-    c_R = tire_side_force_ratio(math.atan2(sb - xm * r, cb - ym * r), tire_slip, tire_K)
+    c_L = tire_side_force_ratio(math.atan2(sb - xm * r, cb + ym * r), tables)
+    c_R = tire_side_force_ratio(math.atan2(sb - xm * r, cb - ym * r), tables)
     c_n = 0.0
     if params.nose_wheel_fixed:
-        c_n = tire_side_force_ratio(math.atan2(sb + xn * r, cb), tire_slip, tire_K)
+        c_n = tire_side_force_ratio(math.atan2(sb + xn * r, cb), tables)
     if wheel_load <= 0.0:
         return 0.0, 0.0, 0.0, c_L, c_R, c_n
     # Pitch balance, eq. 14 M row with F_x = -mu N:  M_app - x_m N_m + x_n N_n - h mu N_total = 0,
@@ -266,8 +261,8 @@ def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, 
     delta_r, delta_a, delta_e : float
         Rudder (trailing edge left positive), aileron (rolling right positive) and elevator
         (trailing edge down positive) [rad].
-    params, tables : GroundParameters, GroundTables
-        The point (:mod:`flighttest.ground.parameters`).
+    params, tables : GroundParameters, PackedTables
+        The point (:mod:`flighttest.ground.parameters`, :mod:`flighttest.ground.packed`).
     on_wheels : bool
         Include the wheels; False: aerodynamic and thrust forces only (in the air).
     thrust : ndarray
@@ -290,7 +285,7 @@ def forces_and_moments(t, V_k, beta_k, r, V_a, beta, delta_r, delta_a, delta_e, 
     N_L = N_R = N_n = Fy_L = Fy_R = Fy_n = N_W = 0.0
     if on_wheels:
         N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(V_k, beta_k, r, wheel_load, L_A + L_T, M_0, M_de, delta_e, params,
-                                                  tables.tire_slip, tables.tire_K)
+                                                  tables)
         mu = params.rolling_friction
         # eqs 15-17: F_x = -mu N, F_y = c N for each wheel; eq. 19: their sums
         Fy_L, Fy_R, Fy_n = c_L * N_L, c_R * N_R, c_n * N_n

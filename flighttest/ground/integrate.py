@@ -65,21 +65,21 @@ TIRE_MODE_STEP = 1.4
 
 
 @njit(cache=True, error_model="numpy")
-def _spool_settled(params, spool_time, spool_fraction, log_settled):
+def _spool_settled(params, tables, log_settled):
     """Time [s] after the cut from which the failed engine's remaining transient is below SETTLED.
 
     T_p ln(1 / SETTLED) for the time constant; for the table, where its linear interpolation
     falls to SETTLED.
     """
-    n = spool_time.shape[0]
+    n, data, at = tables.n_spool, tables.data, tables.spool
     if n == 0:
         return params.spool_down_time_constant * log_settled
     for j in range(n - 1):
-        if spool_fraction[j + 1] <= SETTLED:
-            f0, f1 = spool_fraction[j], spool_fraction[j + 1]
+        if data[at + n + j + 1] <= SETTLED:
+            f0, f1 = data[at + n + j], data[at + n + j + 1]
             w = (f0 - SETTLED) / (f0 - f1) if f0 > SETTLED else 0.0
-            return spool_time[j] + w * (spool_time[j + 1] - spool_time[j])
-    return spool_time[n - 1]
+            return data[at + j] + w * (data[at + j + 1] - data[at + j])
+    return data[at + n - 1]
 
 
 @njit(cache=True, error_model="numpy")
@@ -106,7 +106,7 @@ def _departure(state, params, tables):
         for wheel in (-1.0, 1.0):
             if abs(_main_gear_y(state, wheel, params)) > params.runway_half_width:
                 return 1
-    if abs(state[State.CHI] - state[State.PSI]) > tables.tire_slip[tables.tire_slip.shape[0] - 1]:
+    if abs(state[State.CHI] - state[State.PSI]) > tables.data[tables.tire + tables.n_tire - 1]:
         return 2
     if abs(state[State.R]) > YAW_RATE_MAX:
         return 3
@@ -125,7 +125,7 @@ def _margin(state, d_state, outputs, params, tables):
     live engine and the tires push it back, which takes nearly full rudder to stop (0.42 of 0.44 rad on
     the HUANG example at t_pd 2 s) on an airplane well in control.
     """
-    full = full_rudder(outputs[Output.Q], params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    full = full_rudder(outputs[Output.Q], params, tables)
     power = outputs[Output.Q] * params.wing_area * params.span * params.C_n_dr
     if power == 0.0:
         return False
@@ -192,7 +192,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
         d_max and its main-gear twin count toward the failed engine up to completed recovery (|y| with all
         engines running).
     """
-    n_out = Output.THRUST + tables.engine_lateral.shape[0]
+    n_out = Output.THRUST + tables.n_engines
     state = np.zeros(N_STATE)
     state[State.V_K] = V_k0
     state[State.PSI] = psi0
@@ -202,19 +202,19 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
     outputs, outputs_start = np.zeros(n_out), np.zeros(n_out)
     state[State.DELTA_E] = steady_elevator(state, params, tables, k1, outputs)
     fi = params.failed_engine
-    side = 0.0 if fi < 0 else math.copysign(1.0, tables.engine_lateral[fi])
+    side = 0.0 if fi < 0 else math.copysign(1.0, tables.data[tables.engine_lateral + fi])
     track = params.recovery_law == TRACK_CENTERLINE
     # Steps before the reaction, shortened to end exactly at t_pd (none when t_pd = 0).
     n1 = int(math.ceil(t_pd / dt - 1e-9)) if t_pd > 0.0 else 0
     dt1 = t_pd / n1 if n1 > 0 else dt
     # The tires make the track angle a fast mode at low speed, rate up to K(0) g / V_k; RK4 is
     # stable for rate * step < 2.8: the step is cut to keep it below TIRE_MODE_STEP.
-    tire_rate = tables.tire_K[0] * params.gravity
+    tire_rate = tables.data[tables.tire + tables.n_tire] * params.gravity
     # t1 needs the failed engine's transient thrust, and the rudder and aileron after the reaction,
     # within SETTLED of their initial amounts (eq. 25 and the lags).
     log_settled = math.log(1.0 / SETTLED)
     t_surfaces = t_pd + _ramp_time(params) + max(params.rudder_time_constant, params.aileron_time_constant) * log_settled
-    t_settled = max(_spool_settled(params, tables.spool_time, tables.spool_fraction, log_settled), t_surfaces)
+    t_settled = max(_spool_settled(params, tables, log_settled), t_surfaces)
     # t1 once the full rudder is in (track_centerline: the pilot eases it as soon as the swing is
     # stopped, the engine's rest is his to fly) or, holding it, once everything has settled
     t_one = t_surfaces if track else t_settled
@@ -246,7 +246,7 @@ def integrate(V_k0, psi0, t_pd, dt, t_max, stop_deviation, to_rotation, params, 
         h_now = 1.0
         if phase == FULL_RUDDER and side != 0.0 and t >= t_one:
             wheels = outputs_start[Output.N_MAIN_LEFT] + outputs_start[Output.N_MAIN_RIGHT] + outputs_start[Output.N_NOSE]
-            T_t = lead * tire_time(state[State.V_K], wheels, params, tables.tire_K)
+            T_t = lead * tire_time(state[State.V_K], wheels, params, tables)
             h_now = max(side * (state[State.CHI] + T_t * k1[State.CHI]), side * state[State.R])
             if h_now <= 0.0 and forced == 0.0 and t_prev >= 0.0:
                 theta = h_prev / (h_prev - h_now) if h_prev > 0.0 else 0.0

@@ -83,8 +83,8 @@ def derivatives(t, state, phase, params, tables, d_state, outputs):
         The pilot's phase (:mod:`flighttest.ground.pilot`): 0 before the reaction at t_pd, 1 full
         rudder, 2 from t1 on; passed explicitly so that an integration step ending exactly at t_pd
         uses the pre-reaction command throughout (no step straddles it). False / True read as 0 / 1.
-    params, tables : GroundParameters, GroundTables
-        The point (:mod:`flighttest.ground.parameters`).
+    params, tables : GroundParameters, PackedTables
+        The point (:mod:`flighttest.ground.parameters`, :mod:`flighttest.ground.packed`).
     d_state, outputs : ndarray
         Receive the derivative (per second) and the outputs.
 
@@ -120,9 +120,8 @@ def derivatives(t, state, phase, params, tables, d_state, outputs):
     # the yawing moment of everything but the rudder, for the recovery law (the rudder's is linear in it)
     N_other = loads.N - params.C_n_dr * delta_r * qSb
     # the track the path is turning to (the recovery law's): chi + T_t dchi/dt
-    chi_p = chi + tire_time(V_k, loads.wheel_load, params, tables.tire_K) * d_state[State.CHI]
-    rudder = rudder_command(phase, t, q, state[State.Y_E], V_k, chi_p, r, qSb, N_other, params,
-                            tables.rudder_schedule_q, tables.rudder_schedule_limit)
+    chi_p = chi + tire_time(V_k, loads.wheel_load, params, tables) * d_state[State.CHI]
+    rudder = rudder_command(phase, t, q, state[State.Y_E], V_k, chi_p, r, qSb, N_other, params, tables)
     aileron = aileron_command(phase > 0, qSb, loads.L_without_aileron, params)
     elevator = elevator_command(loads.wheel_load, loads.M_0, loads.M_de, params)
     d_state[State.DELTA_R] = (rudder - delta_r) / params.rudder_time_constant

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Any, NamedTuple, get_type_hints
 
 import numpy as np
@@ -24,6 +25,7 @@ from ..core.critical_engine import engine_index
 from ..core.technique import (AILERON_LAWS, ELEVATOR_LAWS, ENGINE_FAILURES, RECOVERY_GAINS, RECOVERY_LAWS, RUDDER_INPUTS,
                               technique, technique_problems)
 from ..core.thrust import ground_run_thrust
+from .packed import PackedTables, pack_tables
 
 if TYPE_CHECKING:
     from ..aircraft import Aircraft
@@ -114,10 +116,10 @@ class GroundParameters(NamedTuple):
 
 
 class GroundTables(NamedTuple):
-    """The tables of the compiled ground-run model (1-D float arrays): engines, tire, rudder schedule.
+    """The tables of the ground-run model (1-D float arrays): engines, tire, rudder schedule.
 
-    Apart from :class:`GroundParameters` because numba counts references to every array it passes:
-    each compiled function receives only the arrays it reads.
+    The compiled model reads them packed into one array (:attr:`GroundModel.packed`,
+    :mod:`flighttest.ground.packed`).
     """
 
     engine_lateral: np.ndarray  #: y_Ti, lateral position of each engine, right positive [m]
@@ -127,8 +129,8 @@ class GroundTables(NamedTuple):
     rudder_schedule_q: np.ndarray  #: rudder-limit schedule, dynamic pressure [Pa] (empty: constant limit)
     rudder_schedule_limit: np.ndarray  #: rudder-limit schedule, limit [rad]
     #: available thrust of one engine against airspeed at this point (:mod:`flighttest.core.thrust`): n
-    #: true airspeeds [m/s] ascending from 0, then the n thrusts [N] at them (one array: each array
-    #: the compiled calls pass costs time); empty: the polynomial of ``static_thrust``, ``speed_lapse*``
+    #: true airspeeds [m/s] ascending from 0, then the n thrusts [N] at them; empty: the polynomial of
+    #: ``static_thrust``, ``speed_lapse*``
     thrust_table: np.ndarray
     thrust_scale: np.ndarray  #: factor on each engine's available thrust (engine's x the point's) [-]
     spool_time: np.ndarray  #: spool-down table, time since the cut [s] (empty: the time constant)
@@ -151,6 +153,11 @@ class GroundModel:
     #: rudder pedal force relation (``aircraft.controls.pedal_force``), for the results; None: not given
     pedal_force: Any = None
     v1_recognition_time: float = V1_RECOGNITION_TIME  #: the 25.107(a)(2) interval of V1(MCG) [s]
+
+    @cached_property
+    def packed(self) -> PackedTables:
+        """:attr:`tables` packed into one array, the form the compiled model reads."""
+        return pack_tables(self.tables)
 
     def with_failed(self, engine: str | None, index: int | None) -> "GroundModel":
         """The same model with another failed engine (``None``: all engines running)."""

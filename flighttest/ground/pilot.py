@@ -48,6 +48,7 @@ import numpy as np
 from numba import njit
 
 from ..core.technique import AILERON_LAWS, ELEVATOR_LAWS, RECOVERY_LAWS, RUDDER_INPUTS
+from .packed import interpolate
 
 __all__ = ["rudder_command", "rudder_target", "centerline_rudder", "tire_time", "aileron_command", "elevator_command",
            "nose_load_elevator", "full_rudder", "RAMP", "FIXED", "FORWARD_STICK", "UNLOAD_NOSE_WHEEL",
@@ -67,50 +68,40 @@ BEFORE_REACTION, FULL_RUDDER, RECOVERY = np.int64(0), np.int64(1), np.int64(2)
 
 
 @njit(cache=True, inline="always")
-def tire_time(V_k, wheel_load, params, tire_K):
+def tire_time(V_k, wheel_load, params, tables):
     """T_t = m V_k / (K(0) N) [s]: the time in which the tires turn the path to the heading.
 
     Linearised track equation of :mod:`flighttest.ground.model`: m V_k dchi/dt = -K(0) N beta_k + ...,
-    beta_k = chi - psi, with ``wheel_load`` N [N] and ``tire_K`` the (runway-scaled) tire table [1/rad];
-    0 without load on the wheels.
+    beta_k = chi - psi, with ``wheel_load`` N [N] and K(0) the first K of the (runway-scaled) tire
+    table [1/rad]; 0 without load on the wheels.
     """
-    return params.mass * V_k / (tire_K[0] * wheel_load) if wheel_load > 0.0 else 0.0
+    return params.mass * V_k / (tables.data[tables.tire + tables.n_tire] * wheel_load) if wheel_load > 0.0 else 0.0
 
 
 @njit(cache=True, inline="always")
-def full_rudder(q, params, rudder_q, rudder_limit):
+def full_rudder(q, params, tables):
     """Usable rudder, magnitude [rad], at dynamic pressure ``q`` [Pa]: the limit, the schedule, the pedal force.
 
-    ``rudder_q`` [Pa] and ``rudder_limit`` [rad] are the schedule (empty: none). With a pedal-force
-    relation the deflection is also at most the one whose force F = gradient |delta_r| q / q_ref is the
-    limit F_lim: ``params.pedal_limited_rudder`` / q, that field being F_lim q_ref / gradient [rad Pa]
+    The schedule is ``tables.rudder_schedule`` (dynamic pressures [Pa], then limits [rad]; none:
+    the limit), interpolated linearly and held beyond its ends. With a pedal-force relation the
+    deflection is also at most the one whose force F = gradient |delta_r| q / q_ref is the limit
+    F_lim: ``params.pedal_limited_rudder`` / q, that field being F_lim q_ref / gradient [rad Pa]
     (infinite without the relation).
     """
     limit = params.rudder_limit
-    n = rudder_q.shape[0]
-    if n > 0:
-        if q <= rudder_q[0]:
-            scheduled = rudder_limit[0]
-        elif q >= rudder_q[n - 1]:
-            scheduled = rudder_limit[n - 1]
-        else:
-            j = 0
-            while rudder_q[j + 1] <= q:
-                j += 1
-            w = (q - rudder_q[j]) / (rudder_q[j + 1] - rudder_q[j])
-            scheduled = rudder_limit[j] + w * (rudder_limit[j + 1] - rudder_limit[j])
-        limit = min(limit, scheduled)
+    if tables.n_rudder_schedule > 0:
+        limit = min(limit, interpolate(q, tables.data, tables.rudder_schedule, tables.n_rudder_schedule))
     if q > 0.0:  # (the air model's parameters carry the same field)
         limit = min(limit, params.pedal_limited_rudder / q)
     return limit
 
 
 @njit(cache=True, inline="always")
-def rudder_target(phase, q, params, rudder_q, rudder_limit):
+def rudder_target(phase, q, params, tables):
     """Where the open-loop rudder command goes [rad] (eq. 21): the pre-failure rudder, or full rudder once reacted."""
     if phase == BEFORE_REACTION:
         return params.rudder_trim
-    return params.rudder_sign * full_rudder(q, params, rudder_q, rudder_limit)
+    return params.rudder_sign * full_rudder(q, params, tables)
 
 
 @njit(cache=True, inline="always")
@@ -144,7 +135,7 @@ def centerline_rudder(y_e, V_k, chi_p, r, qSb, N_other, full, params):
 
 
 @njit(cache=True, inline="always")
-def rudder_command(phase, t, q, y_e, V_k, chi_p, r, qSb, N_other, params, rudder_q, rudder_limit):
+def rudder_command(phase, t, q, y_e, V_k, chi_p, r, qSb, N_other, params, tables):
     """Rudder the pilot commands [rad] at ``t`` [s] after the cut in ``phase``, ``q`` [Pa].
 
     Phases 0-1, and phase 2 with ``hold_full_rudder``: ``step``: :func:`rudder_target`; ``ramp``:
@@ -153,8 +144,8 @@ def rudder_command(phase, t, q, y_e, V_k, chi_p, r, qSb, N_other, params, rudder
     """
     if phase == RECOVERY and params.recovery_law == TRACK_CENTERLINE:
         return centerline_rudder(y_e, V_k, chi_p, r, qSb, N_other,
-                                 full_rudder(q, params, rudder_q, rudder_limit), params)
-    target = rudder_target(phase, q, params, rudder_q, rudder_limit)
+                                 full_rudder(q, params, tables), params)
+    target = rudder_target(phase, q, params, tables)
     if phase == BEFORE_REACTION or params.rudder_input != RAMP:
         return target
     travel = params.rudder_rate * (t - params.t_pd)

@@ -59,7 +59,8 @@ from ..core.critical_engine import engine_for_single_case
 from ..core.results import EngineFailureRun, RunSummary, TimeHistory
 from .integrate import DEPARTURES, ENDED_BY, FAULTS, integrate
 from .model import N_STATE, Output, State, n_outputs
-from .parameters import NO_ENGINE, GroundModel, GroundParameters, GroundTables, build_model
+from .packed import PackedTables
+from .parameters import NO_ENGINE, GroundModel, GroundParameters, build_model
 from .pilot import FIXED, UNLOAD_NOSE_WHEEL
 from .trim import crosswind_trim, steady_elevator
 
@@ -131,9 +132,9 @@ def run_model(
                          "the takeoff-run model needs the airplane rolling (>= 1 m/s)")
     psi0 = 0.0
     if params.wind_y != 0.0:
-        params, psi0 = _crosswind_trim(params, model.tables, V_k0)
+        params, psi0 = _crosswind_trim(params, model.packed, V_k0)
     if params.elevator_law == FIXED:
-        params = params._replace(elevator_fixed=_pre_cut_elevator(params, model.tables, V_k0, psi0))
+        params = params._replace(elevator_fixed=_pre_cut_elevator(params, model.packed, V_k0, psi0))
     # rows: the steps, those before t_pd, and steps cut at a low path speed (below ~2 m/s at dt 0.04 s)
     n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 1000 if keep_history else 0
     hist_t = np.zeros(n_max)
@@ -141,7 +142,7 @@ def run_model(
     hist_outputs = np.zeros((n_max, n_outputs(len(model.engine_names))))
     (ended, d_max, t_dmax, x_dmax, d_gear, t_end, Va_end, n, t_par, t_rec, toward, toward_gear, fault, t_fault,
      l_max, l_gear, away, away_gear, t_1, departure, t_dep, pedal) = integrate(
-        V_k0, psi0, model.t_pd, dt, t_max, stop_deviation, end == "rotation", params, model.tables, keep_history,
+        V_k0, psi0, model.t_pd, dt, t_max, stop_deviation, end == "rotation", params, model.packed, keep_history,
         hist_t, hist_state, hist_outputs)
     if fault:
         raise FloatingPointError(
@@ -175,15 +176,15 @@ def run_model(
     return EngineFailureRun(summary, history)
 
 
-def _pre_cut_elevator(params: GroundParameters, tables: GroundTables, V_k0: float, psi0: float) -> float:
+def _pre_cut_elevator(params: GroundParameters, tables: PackedTables, V_k0: float, psi0: float) -> float:
     """The elevator [rad] held before the cut: the ``unload_nose_wheel`` deflection in the steady run at the cut."""
     state = np.zeros(N_STATE)
     state[State.V_K], state[State.PSI], state[State.DELTA_R] = V_k0, psi0, params.rudder_trim
     held = params._replace(elevator_law=UNLOAD_NOSE_WHEEL)
-    return float(steady_elevator(state, held, tables, np.zeros(N_STATE), np.zeros(n_outputs(tables.engine_lateral.shape[0]))))
+    return float(steady_elevator(state, held, tables, np.zeros(N_STATE), np.zeros(n_outputs(tables.n_engines))))
 
 
-def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float) -> tuple[GroundParameters, float]:
+def _crosswind_trim(params: GroundParameters, tables: PackedTables, V_k0: float) -> tuple[GroundParameters, float]:
     """Rudder and heading that hold the all-engines run straight on the centerline in a crosswind.
 
     Before the cut the path is the centerline (25.149(e)); in a crosswind the pilot holds some
@@ -200,7 +201,7 @@ def _crosswind_trim(params: GroundParameters, tables: GroundTables, V_k0: float)
     # before the cut a fixed elevator is the nose-load one it was set to (:func:`_pre_cut_elevator`)
     trimmed = params._replace(failed_engine=NO_ENGINE,
                               elevator_law=UNLOAD_NOSE_WHEEL if params.elevator_law == FIXED else params.elevator_law)
-    n_out = n_outputs(tables.engine_lateral.shape[0])
+    n_out = n_outputs(tables.n_engines)
     rudder, psi0 = crosswind_trim(trimmed, tables, V_k0, np.zeros(N_STATE), np.zeros(N_STATE), np.zeros(n_out))
     return params._replace(rudder_trim=float(rudder)), float(psi0)
 

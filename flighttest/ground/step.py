@@ -66,8 +66,7 @@ def rk4_step(t, h, state, phase, params, tables, k1, k2, k3, k4, tmp, outputs_st
     ramp = (params.rudder_input == RAMP and phase != BEFORE_REACTION
             and (phase == FULL_RUDDER or params.recovery_law != TRACK_CENTERLINE))
     if ramp:
-        travel = rudder_target(phase, outputs_start[Output.Q], params, tables.rudder_schedule_q,
-                               tables.rudder_schedule_limit) - c_r
+        travel = rudder_target(phase, outputs_start[Output.Q], params, tables) - c_r
         rate = math.copysign(params.rudder_rate, travel) if travel != 0.0 else 0.0
         r_half = _lag_ramp(d_r, c_r, rate, travel, 0.5 * h, params.rudder_time_constant)
         r_end = _lag_ramp(d_r, c_r, rate, travel, h, params.rudder_time_constant)
@@ -85,7 +84,7 @@ def rk4_step(t, h, state, phase, params, tables, k1, k2, k3, k4, tmp, outputs_st
         # at the half step, within full rudder, and the exact lag of that ramp (a command held over
         # the step would make an O(dt) error).
         rate = (outputs[Output.RUDDER_COMMAND] - c_r) / (0.5 * h)
-        full = full_rudder(outputs[Output.Q], params, tables.rudder_schedule_q, tables.rudder_schedule_limit)
+        full = full_rudder(outputs[Output.Q], params, tables)
         travel = min(max(c_r + rate * h, -full), full) - c_r
         rate = rate if travel * rate > 0.0 else 0.0
         tmp[State.DELTA_R] = _lag_ramp(d_r, c_r, rate, travel, 0.5 * h, params.rudder_time_constant)

@@ -47,11 +47,11 @@ def test_path_axis_balances_every_force_normal_to_the_path(results):
     p = model.params
 
     thrust = np.zeros(2)
-    off = forces_and_moments(math.inf, V_a, beta, 0.0, V_a, beta, delta_r, 0.0, 0.0, p, model.tables, False, thrust)
+    off = forces_and_moments(math.inf, V_a, beta, 0.0, V_a, beta, delta_r, 0.0, 0.0, p, model.packed, False, thrust)
     q = 0.5 * p.air_density * V_a * V_a
     da = aileron_command(True, q * p.wing_area * p.span, off.L_without_aileron, p)
     on = forces_and_moments(math.inf, V_a, beta, 0.0, V_a, beta, delta_r, da,
-                            elevator_command(off.wheel_load, off.M_0, off.M_de, p), p, model.tables, True, thrust)
+                            elevator_command(off.wheel_load, off.M_0, off.M_de, p), p, model.packed, True, thrust)
     across = -on.F_x * math.sin(beta) + on.F_y * math.cos(beta)
     assert abs(across) < 1e-6 * p.mass * p.gravity
     assert abs(on.side_force + on.F_y_wheels) > 100.0 * max(abs(across), 1.0)  # not the body-axis balance

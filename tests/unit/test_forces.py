@@ -28,6 +28,11 @@ def tire(model):
     return model.tables.tire_slip, model.tables.tire_K
 
 
+@pytest.fixture(scope="module")
+def tables(model):
+    return model.packed
+
+
 def test_airflow_in_a_headwind_and_a_crosswind(model):
     p = model.params
     # wind_x is the wind's velocity along the runway (a 5 m/s headwind: -5): V_a = 50 + 5.
@@ -66,16 +71,15 @@ def test_aerodynamic_forces_and_moments_have_the_stated_signs(model):
     assert L_A == pytest.approx(58800.0, rel=1e-12)
 
 
-def test_the_tire_curve_interpolates_saturates_and_opposes_the_slip(tire):
-    slip, K = tire
+def test_the_tire_curve_interpolates_saturates_and_opposes_the_slip(tables):
     # The example file's table [1/deg] at 4 and 6 deg: 0.1206 and 0.1069. At 4 deg F_y / N = 0.1206 x 4.
-    assert tire_side_force_ratio(4.0 * DEG, slip, K) == pytest.approx(-0.4824, rel=1e-9)
-    assert tire_side_force_ratio(-4.0 * DEG, slip, K) == pytest.approx(0.4824, rel=1e-9)
+    assert tire_side_force_ratio(4.0 * DEG, tables) == pytest.approx(-0.4824, rel=1e-9)
+    assert tire_side_force_ratio(-4.0 * DEG, tables) == pytest.approx(0.4824, rel=1e-9)
     # 5 deg, halfway: K = (0.1206 + 0.1069) / 2 = 0.11375 / deg -> 0.56875.
-    assert tire_side_force_ratio(5.0 * DEG, slip, K) == pytest.approx(-0.56875, rel=1e-9)
+    assert tire_side_force_ratio(5.0 * DEG, tables) == pytest.approx(-0.56875, rel=1e-9)
     # Past the table (20 deg, K 0.0364 / deg) the force stays at its last value 0.728.
-    assert tire_side_force_ratio(25.0 * DEG, slip, K) == pytest.approx(-0.728, rel=1e-9)
-    assert tire_side_force_ratio(0.0, slip, K) == 0.0
+    assert tire_side_force_ratio(25.0 * DEG, tables) == pytest.approx(-0.728, rel=1e-9)
+    assert tire_side_force_ratio(0.0, tables) == 0.0
 
 
 def test_the_tire_table_is_the_jsbsim_default_curve(tire):
@@ -98,26 +102,26 @@ def _round(model):
                                  rolling_friction=0.02, nose_wheel_fixed=True)
 
 
-def test_gear_normal_loads_rolling_straight(model, tire):
+def test_gear_normal_loads_rolling_straight(model, tables):
     p = _round(model)
     # Pitch: N_n (x_m + x_n) = (x_m + h mu) W - M  ->  N_n = 1.06 x 500,000 / 10 = 53,000 N; N_m = 447,000 N.
-    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(50.0, 0.0, 0.0, 500e3, 0.0, 0.0, 0.0, 0.0, p, *tire)
+    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(50.0, 0.0, 0.0, 500e3, 0.0, 0.0, 0.0, 0.0, p, tables)
     assert (N_L, N_R, N_n) == pytest.approx((223500.0, 223500.0, 53000.0), rel=1e-12)
     assert c_L == c_R == c_n == 0.0
     # A nose-down moment of 100,000 N m (elevator 0.1 rad x M_de -1e6 N m/rad) loads the nose:
     # N_n = (530,000 + 100,000) / 10 = 63,000 N.
-    _, _, N_n, *_ = gear_loads(50.0, 0.0, 0.0, 500e3, 0.0, 0.0, -1e6, 0.1, p, *tire)
+    _, _, N_n, *_ = gear_loads(50.0, 0.0, 0.0, 500e3, 0.0, 0.0, -1e6, 0.1, p, tables)
     assert N_n == pytest.approx(63000.0, rel=1e-12)
     # Roll right 100,000 N m: y_m (N_L - N_R) = -L -> N_L - N_R = -40,000 N: the right gear carries more.
-    N_L, N_R, *_ = gear_loads(50.0, 0.0, 0.0, 500e3, 1e5, 0.0, 0.0, 0.0, p, *tire)
+    N_L, N_R, *_ = gear_loads(50.0, 0.0, 0.0, 500e3, 1e5, 0.0, 0.0, 0.0, p, tables)
     assert (N_L, N_R) == pytest.approx((203500.0, 243500.0), rel=1e-12)
 
 
-def test_gear_side_forces_with_slip_and_yaw_rate(model, tire):
+def test_gear_side_forces_with_slip_and_yaw_rate(model, tables):
     p = _round(model)
     # Path sideslip 0.05 rad (2.8648 deg), no yaw rate: every wheel slips 0.05 rad to the right;
     # K = 0.1307 + 0.8648 (0.1263 - 0.1307) = 0.126895 / deg -> c = -0.126895 x 2.8648 = -0.36353.
-    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(50.0, 0.05, 0.0, 500e3, 0.0, 0.0, 0.0, 0.0, p, *tire)
+    N_L, N_R, N_n, c_L, c_R, c_n = gear_loads(50.0, 0.05, 0.0, 500e3, 0.0, 0.0, 0.0, 0.0, p, tables)
     s = 0.05 / DEG
     expected = -(0.1307 + (s - 2.0) * (0.1263 - 0.1307)) * s
     assert c_L == pytest.approx(expected, rel=1e-9) and c_R == c_L and c_n == c_L
@@ -130,7 +134,7 @@ def test_gear_side_forces_with_slip_and_yaw_rate(model, tire):
     # Yaw rate 0.1 rad/s nose right, no sideslip, 50 m/s: the nose wheel (9 m ahead) moves right at
     # 0.9 m/s, slip atan(0.9 / 50) = 1.0312 deg -> c_n = -(0.1334 - 0.0312 x 0.0027) x 1.0312 = -0.13748;
     # the main wheels (1 m aft) move left at 0.1 m/s: slip atan2(-0.1, 50 +/- 0.25), force to the right.
-    _, _, _, c_L, c_R, c_n = gear_loads(50.0, 0.0, 0.1, 500e3, 0.0, 0.0, 0.0, 0.0, p, *tire)
+    _, _, _, c_L, c_R, c_n = gear_loads(50.0, 0.0, 0.1, 500e3, 0.0, 0.0, 0.0, 0.0, p, tables)
     nose = math.degrees(math.atan2(0.9, 50.0))
     assert c_n == pytest.approx(-(0.1334 + (nose - 1.0) * (0.1307 - 0.1334)) * nose, rel=1e-9)
     assert c_n == pytest.approx(-0.13748, abs=1e-5)
@@ -139,5 +143,5 @@ def test_gear_side_forces_with_slip_and_yaw_rate(model, tire):
     assert c_R == pytest.approx(-(0.1340 + abs(right) * (0.1334 - 0.1340)) * right, rel=1e-9) and c_R > c_L
     # A castoring nose wheel carries no side force.
     _, _, _, _, _, c_n = gear_loads(50.0, 0.0, 0.1, 500e3, 0.0, 0.0, 0.0, 0.0, p._replace(nose_wheel_fixed=False),
-                                    *tire)
+                                    tables)
     assert c_n == 0.0

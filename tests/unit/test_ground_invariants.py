@@ -81,7 +81,7 @@ def test_initial_acceleration_matches_hand_calculation(aircraft, cond):
     s = np.zeros(N_STATE)
     s[State.V_K] = V
     ds, aux = np.zeros(N_STATE), np.zeros(n_outputs(n))
-    derivatives(0.0, s, BEFORE_REACTION, model.params, model.tables, ds, aux)
+    derivatives(0.0, s, BEFORE_REACTION, model.params, model.packed, ds, aux)
     assert ds[State.V_K] == pytest.approx(hand, rel=1e-12)
     assert ds[State.CHI] == 0.0 and abs(ds[State.R]) < 1e-15  # thrust moments cancel to rounding
     # Loads carry weight less lift and thrust lift, the nose wheel the pilot's light load.

@@ -8,17 +8,24 @@ nose gear x_n = 11.8825 - 3.50 = 8.3825 m forward of the CG; CG height 3.0 m, ro
 
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from flighttest import GroundConditions, load_aircraft
+from flighttest.ground.packed import pack_tables
 from flighttest.ground.parameters import build_model
 from flighttest.ground.pilot import (BEFORE_REACTION, FULL_RUDDER, RECOVERY, aileron_command, centerline_rudder,
                                      elevator_command, full_rudder, rudder_command, tire_time)
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "huang2011-4eng.yaml"
-NO_SCHEDULE = np.zeros(0)
+NO_TABLES = pack_tables(SimpleNamespace())  # no rudder schedule
+
+
+def schedule(q, limit):
+    """Tables with the rudder-limit schedule ``limit`` [rad] against ``q`` [Pa]."""
+    return pack_tables(SimpleNamespace(rudder_schedule_q=np.array(q), rudder_schedule_limit=np.array(limit)))
 
 
 @pytest.fixture(scope="module")
@@ -40,23 +47,23 @@ def test_hand_geometry_of_the_example_airplane(aircraft):
 def test_rudder_is_trim_before_the_reaction_then_full_away_from_the_failed_engine(aircraft, engine, sign):
     p = params_for(aircraft, engine)
     state = (3.0, 40.0, 0.01, -0.02, 1e6, 0.0)  # y_e, V_k, chi_p, r, qSb, N_other: unused before t1
-    assert rudder_command(BEFORE_REACTION, 0.5, 2000.0, *state, p, NO_SCHEDULE, NO_SCHEDULE) == 0.0  # no trim
+    assert rudder_command(BEFORE_REACTION, 0.5, 2000.0, *state, p, NO_TABLES) == 0.0  # no trim
     # right engine failed: the nose swings right, the pilot yaws left with trailing edge left (+)
-    assert rudder_command(FULL_RUDDER, 2.0, 2000.0, *state, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(
+    assert rudder_command(FULL_RUDDER, 2.0, 2000.0, *state, p, NO_TABLES) == pytest.approx(
         sign * math.radians(25.0))
     # hold_full_rudder keeps it after t1
     held = p._replace(recovery_law=1)
-    assert rudder_command(RECOVERY, 9.0, 2000.0, *state, held, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(
+    assert rudder_command(RECOVERY, 9.0, 2000.0, *state, held, NO_TABLES) == pytest.approx(
         sign * math.radians(25.0))
 
 
 def test_full_rudder_follows_the_pedal_force_schedule_below_the_limit(aircraft):
     p = params_for(aircraft, "right_outboard")
     q, limit = np.array([1000.0, 3000.0]), np.array([0.40, 0.20])
-    assert full_rudder(500.0, p, q, limit) == pytest.approx(0.40)  # below the table: its first value
-    assert full_rudder(2000.0, p, q, limit) == pytest.approx(0.30)  # halfway: (0.40 + 0.20) / 2
-    assert full_rudder(5000.0, p, q, limit) == pytest.approx(0.20)
-    assert full_rudder(0.0, p, np.array([0.0, 1.0]), np.array([1.0, 1.0])) == pytest.approx(math.radians(25.0))
+    assert full_rudder(500.0, p, schedule(q, limit)) == pytest.approx(0.40)  # below the table: its first value
+    assert full_rudder(2000.0, p, schedule(q, limit)) == pytest.approx(0.30)  # halfway: (0.40 + 0.20) / 2
+    assert full_rudder(5000.0, p, schedule(q, limit)) == pytest.approx(0.20)
+    assert full_rudder(0.0, p, schedule([0.0, 1.0], [1.0, 1.0])) == pytest.approx(math.radians(25.0))
 
 
 def test_aileron_cancels_the_rolling_moment_within_its_limit(aircraft):
@@ -82,7 +89,7 @@ def test_pedal_force_limits_full_rudder_at_the_current_dynamic_pressure(aircraft
     # 667 / (20 x q / 2200) deg: 29.2 deg at 2.5 kPa (the 25 deg stop wins), 14.67 deg at 5 kPa.
     p = params_for(aircraft, "right_outboard")
     assert p.pedal_limited_rudder == math.inf  # no relation in the file
-    assert full_rudder(5000.0, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(math.radians(25.0))
+    assert full_rudder(5000.0, p, NO_TABLES) == pytest.approx(math.radians(25.0))
     twin = load_aircraft(AIRCRAFT.parent / "twinjet.yaml")
     from flighttest.aircraft.pilot import PedalForce
 
@@ -92,9 +99,9 @@ def test_pedal_force_limits_full_rudder_at_the_current_dynamic_pressure(aircraft
     for limit in (667.0, 800.7):  # cs25, and the mil rule set's 180 lbf
         q = build_model(felt, GroundConditions(mass=60_000, cg=0.25, pedal_force_limit=limit), "right").params
         assert q.pedal_limited_rudder == pytest.approx(math.radians(limit * 2200.0 / 20.0))
-        assert full_rudder(5000.0, q, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(
+        assert full_rudder(5000.0, q, NO_TABLES) == pytest.approx(
             math.radians(limit * 2200.0 / (20.0 * 5000.0)))
-    assert full_rudder(2500.0, q, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(twin.controls.rudder_limit)
+    assert full_rudder(2500.0, q, NO_TABLES) == pytest.approx(twin.controls.rudder_limit)
 
 
 def test_centerline_rudder_by_hand(aircraft):
@@ -112,8 +119,7 @@ def test_centerline_rudder_by_hand(aircraft):
     assert centerline_rudder(y, V, chi_p, r, qSb, N_other, full, p) == pytest.approx(hand, rel=1e-12)
     assert abs(hand) < full
     # the same in phase 2 through rudder_command; clipped to full rudder
-    assert rudder_command(RECOVERY, 9.0, 2000.0, y, V, chi_p, r, qSb, N_other, p, NO_SCHEDULE,
-                          NO_SCHEDULE) == pytest.approx(hand, rel=1e-12)
+    assert rudder_command(RECOVERY, 9.0, 2000.0, y, V, chi_p, r, qSb, N_other, p, NO_TABLES) == pytest.approx(hand, rel=1e-12)
     assert centerline_rudder(y, V, chi_p, r, qSb / 100.0, N_other, full, p) == pytest.approx(-full)
     # mirror: a left engine failed, the deviation left, the same rudder mirrored
     q = params_for(aircraft, "left_outboard")
@@ -124,7 +130,10 @@ def test_tire_time_by_hand(aircraft):
     # T_t = m V / (K(0) N): 54 t at 50 m/s on 430 kN of wheel load, K(0) = 0.134/deg = 7.678/rad: 0.818 s;
     # a wet runway (factor 0.3) triples it.
     p = params_for(aircraft, "right_outboard")
-    K = np.array([math.degrees(0.134)])
-    assert tire_time(50.0, 4.3e5, p, K) == pytest.approx(54_000 * 50.0 / (7.6776 * 4.3e5), rel=1e-4)
-    assert tire_time(50.0, 4.3e5, p, 0.3 * K) == pytest.approx(tire_time(50.0, 4.3e5, p, K) / 0.3)
-    assert tire_time(50.0, 0.0, p, K) == 0.0
+    def tire(K):
+        return pack_tables(SimpleNamespace(tire_slip=np.array([0.0, 0.1]), tire_K=np.array([K, 0.5 * K])))
+
+    K = math.degrees(0.134)
+    assert tire_time(50.0, 4.3e5, p, tire(K)) == pytest.approx(54_000 * 50.0 / (7.6776 * 4.3e5), rel=1e-4)
+    assert tire_time(50.0, 4.3e5, p, tire(0.3 * K)) == pytest.approx(tire_time(50.0, 4.3e5, p, tire(K)) / 0.3)
+    assert tire_time(50.0, 0.0, p, tire(K)) == 0.0

@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -20,13 +21,14 @@ from flighttest.aircraft import Aircraft
 from flighttest.ground import balance_vmcg, find_vmcg, simulate_engine_failure
 from flighttest.ground.forces import engine_thrust, spool_down_remaining
 from flighttest.ground.integrate import SETTLED, _ramp_time, _spool_settled
-from flighttest.ground.step import _lag_ramp
+from flighttest.ground.packed import pack_tables
 from flighttest.ground.parameters import build_model
 from flighttest.ground.pilot import (BEFORE_REACTION, FULL_RUDDER, aileron_command, elevator_command, nose_load_elevator,
                                      rudder_command)
+from flighttest.ground.step import _lag_ramp
 
 TWIN = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft" / "twinjet.yaml"
-NO_SCHEDULE = np.zeros(0)
+NO_TABLES = pack_tables(SimpleNamespace())  # no rudder schedule
 BASE = GroundConditions(mass=60_000.0, cg=0.25, t_pd=1.0, failed_engine="right")
 DEG = math.radians(1.0)
 
@@ -83,13 +85,13 @@ def test_ramp_command_by_hand(twin):
     p = params(twin, rudder_input="ramp", rudder_rate=60 * DEG)
     # right engine failed: full rudder trailing edge left, +30 deg; the ramp from 0 at 60 deg/s from t_pd = 1 s
     x = (0.0, 50.0, 0.0, 0.0, 1e6, 0.0)  # y_e, V_k, chi_p, r, qSb, N_other (the recovery law's)
-    assert rudder_command(BEFORE_REACTION, 0.5, 2000.0, *x, p, NO_SCHEDULE, NO_SCHEDULE) == 0.0
-    assert rudder_command(FULL_RUDDER, 1.1, 2000.0, *x, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(6.0 * DEG,
+    assert rudder_command(BEFORE_REACTION, 0.5, 2000.0, *x, p, NO_TABLES) == 0.0
+    assert rudder_command(FULL_RUDDER, 1.1, 2000.0, *x, p, NO_TABLES) == pytest.approx(6.0 * DEG,
                                                                                                   rel=1e-12)
-    assert rudder_command(FULL_RUDDER, 1.6, 2000.0, *x, p, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(30.0 * DEG,
+    assert rudder_command(FULL_RUDDER, 1.6, 2000.0, *x, p, NO_TABLES) == pytest.approx(30.0 * DEG,
                                                                                                   rel=1e-12)
     step = params(twin)
-    assert rudder_command(FULL_RUDDER, 1.1, 2000.0, *x, step, NO_SCHEDULE, NO_SCHEDULE) == pytest.approx(30.0 * DEG)
+    assert rudder_command(FULL_RUDDER, 1.1, 2000.0, *x, step, NO_TABLES) == pytest.approx(30.0 * DEG)
 
 
 def test_ramp_rudder_deflection_at_t_pd_plus_0_1_s_is_the_lagged_ramp(twin):
@@ -237,7 +239,7 @@ def test_fixed_elevator_and_neutral_aileron_work_without_those_coefficients():
 
 def test_failed_engine_thrust_by_hand(twin):
     p = params(twin, engine_failure="idle")
-    tables = build_model(twin, BASE, "right").tables
+    tables = build_model(twin, BASE, "right").packed
     # T_i0 at 50 m/s, sea level: 120 kN (1 - 0.003 x 50 + 5e-6 x 2500) = 103.5 kN; idle 6 kN;
     # after one time constant (0.6 s): 6 + 97.5 e^-1 kN
     T = engine_thrust(1, 0.6, 50.0, 1531.25, p, tables)
@@ -269,11 +271,11 @@ def spooling(table):
 def test_spool_down_table(twin):
     a = spooling({"time": ["0 s", "0.5 s", "1 s", "2 s"], "thrust_fraction": [1.0, 0.4, 0.1, 0.0]})
     model = build_model(a, BASE, "right")
-    p, tables = model.params, model.tables
-    assert spool_down_remaining(0.75, p, tables.spool_time, tables.spool_fraction) == pytest.approx(0.25)
-    assert spool_down_remaining(5.0, p, tables.spool_time, tables.spool_fraction) == 0.0
+    p, tables = model.params, model.packed
+    assert spool_down_remaining(0.75, p, tables) == pytest.approx(0.25)
+    assert spool_down_remaining(5.0, p, tables) == 0.0
     # the remaining fraction falls to SETTLED (5 %) halfway between 1 s (0.1) and 2 s (0): 1.5 s
-    assert _spool_settled(p, tables.spool_time, tables.spool_fraction, math.log(1 / SETTLED)) == pytest.approx(1.5)
+    assert _spool_settled(p, tables, math.log(1 / SETTLED)) == pytest.approx(1.5)
     # a table of exp(-t / 0.6) gives the time constant's V_MCG
     t = np.linspace(0.0, 6.0, 601)
     f = np.exp(-t / 0.6)
@@ -299,7 +301,7 @@ def test_thrust_scales(twin, baseline):
     model = build_model(twin_plus(engines=engines), dataclasses.replace(BASE, thrust_scale=1.02), "right")
     assert list(model.tables.thrust_scale) == pytest.approx([1.05 * 1.02, 1.02])
     # engine 0 (left, live) at 50 m/s: 1.071 x 103.5 kN
-    assert engine_thrust(0, 1.0, 50.0, 1531.25, model.params, model.tables) == pytest.approx(1.071 * 103500.0)
+    assert engine_thrust(0, 1.0, 50.0, 1531.25, model.params, model.packed) == pytest.approx(1.071 * 103500.0)
     assert vmcg(twin, thrust_scale=1.05).V_mcg > baseline.V_mcg + 1.0  # 55.12 against 53.44 m/s
 
 

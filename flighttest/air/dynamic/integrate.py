@@ -86,7 +86,7 @@ def integrate(beta0, phi0, t_pd, dt, t_end, params, tables, record, hist_t, hist
         largest |beta| [rad], largest |delta_r| q [rad Pa], time the run ended [s], the last time
         straight flight was not held [s], rows recorded, fault index into ``FAULTS``, time of the fault [s]).
     """
-    n_out = Output.THRUST + tables.engine_lateral.shape[0]
+    n_out = Output.THRUST + tables.n_engines
     state = np.zeros(N_STATE)
     state[State.BETA] = beta0
     state[State.PHI] = phi0

@@ -31,7 +31,7 @@ from enum import IntEnum
 
 from numba import njit
 
-from ...ground.forces import engine_thrust
+from ...ground.forces import available_thrust, scaled_thrust
 from .pilot import aileron_command, rudder_command
 
 __all__ = ["State", "Output", "derivatives", "N_STATE", "n_outputs"]
@@ -102,11 +102,13 @@ def derivatives(t, state, reacted, params, tables, d_state, outputs):
     L = qS * b * C_l
     N = qS * b * C_n
     ct, st = math.cos(params.thrust_angle), math.sin(params.thrust_angle)
-    for i in range(tables.engine_lateral.shape[0]):
-        T_i = engine_thrust(i, t + params.failure_time, V, q, params, tables)
+    available = available_thrust(V, params, tables)
+    for i in range(tables.n_engines):
+        T_i = scaled_thrust(i, available, t + params.failure_time, q, params, tables)
+        y_T = tables.data[tables.engine_lateral + i]
         outputs[Output.THRUST + i] = T_i
-        N -= T_i * tables.engine_lateral[i] * ct
-        L -= T_i * tables.engine_lateral[i] * st
+        N -= T_i * y_T * ct
+        L -= T_i * y_T * st
     Ix, Iz, Ixz = params.roll_inertia, params.yaw_inertia, params.product_of_inertia_xz
     det = Ix * Iz - Ixz * Ixz
     cb = math.cos(beta)

@@ -13,6 +13,7 @@ spool-down law, one rudder limit.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Any, NamedTuple, get_type_hints
 
 import numpy as np
@@ -23,6 +24,7 @@ from ...core.constants import G0
 from ...core.critical_engine import engine_for_single_case
 from ...core.technique import AIR_PILOT_DEFAULTS, ENGINE_FAILURES
 from ...core.thrust import point_thrust
+from ...ground.packed import PackedTables, pack_tables
 from ..climb import climb_attitude
 
 if TYPE_CHECKING:
@@ -113,7 +115,8 @@ class AirParameters(NamedTuple):
 
 
 class AirTables(NamedTuple):
-    """The tables of the compiled air model (1-D float arrays), named as the ground model's."""
+    """The tables of the air model (1-D float arrays), named as the ground model's; the compiled model reads
+    them packed (:attr:`AirModel.packed`)."""
 
     engine_lateral: np.ndarray  #: y of each engine, right positive [m]
     thrust_table: np.ndarray  #: n TAS [m/s] then n thrusts [N] of one engine; empty: the polynomial
@@ -144,6 +147,11 @@ class AirModel:
     pitch_attitude: float | None  #: the point's theta [rad]; None: the steady climb's
     rudder_limit_at: Any  #: usable rudder [rad] against q [Pa] (``controls.rudder_limit_at``)
     pedal_force: Any = None  #: ``controls.pedal_force`` or None
+
+    @cached_property
+    def packed(self) -> PackedTables:
+        """:attr:`tables` packed into one array, the form the compiled model reads (:mod:`flighttest.ground.packed`)."""
+        return pack_tables(self.tables)
 
     def at_speed(self, V_cas: float) -> AirParameters:
         """The parameters at calibrated airspeed ``V_cas`` [m/s]: TAS, the climb's alpha and theta, the trim."""

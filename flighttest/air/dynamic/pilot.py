@@ -48,7 +48,7 @@ def rudder_command(reacted, psi, r, integral, q, params, tables):
         return params.rudder_trim, 0.0, True
     wanted = params.rudder_trim + (w * w * (psi + integral / params.heading_integral_time) + 2.0 * z * w * r) / N_dr
     # full rudder: the limit (or schedule), and no more than the pedal-force limit gives at this q
-    limit = min(full_rudder(q, params, tables.rudder_schedule_q, tables.rudder_schedule_limit),
+    limit = min(full_rudder(q, params, tables),
                 params.pedal_limited_rudder / q)
     command = min(max(wanted, -limit), limit)
     d_integral = psi

@@ -58,7 +58,7 @@ def roll_check(model: AirModel, V_cas: float, conditions: AirConditions, *, keep
     n_max = int(math.ceil(t_run / dt)) + 4
     hist_t, hist_state = np.zeros(n_max), np.zeros((n_max, N_STATE))
     hist_out = np.zeros((n_max, n_outputs(len(model.engine_names))))
-    result = integrate(beta0, params.bank_target, 0.0, dt, t_run, params, model.tables, True, hist_t, hist_state,
+    result = integrate(beta0, params.bank_target, 0.0, dt, t_run, params, model.packed, True, hist_t, hist_state,
                        hist_out)
     n, fault = result[8], result[9]
     if fault:

@@ -60,7 +60,7 @@ def run_air_model(model: AirModel, V_cas: float, conditions: AirConditions, *, k
     hist_t, hist_state = np.zeros(n_max), np.zeros((n_max, N_STATE))
     hist_out = np.zeros((n_max, n_outputs(len(model.engine_names))))
     (ended, psi_max, t_psi, phi_max, beta_max, rudder_q, t_stop, t_unsteady, n, fault,
-     t_fault) = integrate(beta0, 0.0, t_pd, dt, t_end, params, model.tables, keep_history, hist_t, hist_state, hist_out)
+     t_fault) = integrate(beta0, 0.0, t_pd, dt, t_end, params, model.packed, keep_history, hist_t, hist_state, hist_out)
     if fault:
         raise FloatingPointError(f"the air integration faulted at t = {t_fault:.3f} s after an engine failure at "
                                  f"{V_cas:.2f} m/s CAS (step {dt:g} s): {FAULTS[fault]}")
@@ -109,7 +109,7 @@ def settled_thrust(model: AirModel, params, t: float) -> np.ndarray:
     from ...ground.forces import engine_thrust  # the compiled law itself, called from Python
 
     q = 0.5 * params.air_density * params.V ** 2
-    return np.array([engine_thrust(i, t, params.V, q, params, model.tables) for i in range(len(model.engine_names))])
+    return np.array([engine_thrust(i, t, params.V, q, params, model.packed) for i in range(len(model.engine_names))])
 
 
 def history_of(model: AirModel, V_cas: float, params, t, state, out) -> AirTimeHistory:
