@@ -26,20 +26,31 @@ OPTIONS = ["--jobs", "2", "--no-pdf"]
 RERUN = str(Path(sys.executable).parent / "rerun")
 
 
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory) -> Path:
+    """The demo matrix at an eighth of its integration step: the same 24 points at eight times the work, so
+    that a run is still computing when it is killed (at 0.04 s a point takes about 20 ms, and the last 20 of
+    them could finish between two looks at the run folder)."""
+    text = DEMO.read_text().replace("aircraft: aircraft/", f"aircraft: {DEMO.parent}/aircraft/")
+    path = tmp_path_factory.mktemp("campaign") / DEMO.name
+    path.write_text(text.replace("defaults:\n", "defaults:\n  integration_step: 5 ms\n", 1))
+    return path
+
+
 def stored(out: Path) -> dict[str, bytes]:
     return {p.stem: p.read_bytes() for p in (out / "points").glob("*.json")}
 
 
 @pytest.mark.parametrize("log", ["--no-rerun", "rerun"])
-def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log):
+def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log, demo):
     options = OPTIONS + (["--no-rerun"] if log == "--no-rerun" else [])
     out = tmp_path / "crashed"
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     process = subprocess.Popen(
         [sys.executable, "-c", "import sys; from flighttest.cli import main; sys.exit(main(sys.argv[1:]))",
-         "run", str(DEMO), "-o", str(out), *options],
+         "run", str(demo), "-o", str(out), *options],
         env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    n_points = len(load_campaign(DEMO).points)
+    n_points = len(load_campaign(demo).points)
     # A guard against a run that never stores its points (a hang), not a speed check: generous, since the
     # first points cost seconds of CPU with the compiled model cached and a compile of a minute or two per
     # worker on a fresh machine, and a shared machine stretches that several times.
@@ -53,7 +64,7 @@ def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log):
     before = stored(out)
     assert 4 <= len(before) < n_points
 
-    assert main(["run", str(DEMO), "-o", str(out), "--resume", *options]) == 0
+    assert main(["run", str(demo), "-o", str(out), "--resume", *options]) == 0
     after = stored(out)
     manifest = pd.read_json(out / "manifest.json", typ="series")
     last = manifest["runs"][-1]
@@ -62,7 +73,7 @@ def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log):
     assert set(last["computed"]) | set(before) == set(after) and len(after) == n_points
     assert all(after[k] == v for k, v in before.items())  # the stored records are untouched
 
-    assert main(["run", str(DEMO), "-o", str(tmp_path / "clean"), *options]) == 0
+    assert main(["run", str(demo), "-o", str(tmp_path / "clean"), *options]) == 0
     resumed = pd.read_parquet(out / "results.parquet")
     clean = pd.read_parquet(tmp_path / "clean" / "results.parquet")
     numbers = clean.select_dtypes("number").columns
@@ -105,16 +116,16 @@ def _interrupted(process: subprocess.Popen) -> str:
     return stderr
 
 
-def test_ctrl_c_while_computing_ends_with_one_line_and_keeps_the_stored_points(tmp_path):
+def test_ctrl_c_while_computing_ends_with_one_line_and_keeps_the_stored_points(tmp_path, demo):
     """In the middle of a run: exit status 130, one line saying what is kept, no traceback from the run or a
     worker; the points stored before it stay and are reused by --resume."""
     out = tmp_path / "interrupted"
-    process = _run_in_background(DEMO, out, "--no-rerun")
+    process = _run_in_background(demo, out, "--no-rerun")
     _wait_for(process, lambda: (out / "points").is_dir() and len(stored(out)) >= 2)
     _interrupted(process)
     kept = stored(out)
-    assert 2 <= len(kept) < len(load_campaign(DEMO).points)
-    assert main(["run", str(DEMO), "-o", str(out), "--resume", *OPTIONS, "--no-rerun"]) == 0
+    assert 2 <= len(kept) < len(load_campaign(demo).points)
+    assert main(["run", str(demo), "-o", str(out), "--resume", *OPTIONS, "--no-rerun"]) == 0
     assert set(pd.read_json(out / "manifest.json", typ="series")["runs"][-1]["reused"]) >= set(kept)
 
 
