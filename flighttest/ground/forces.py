@@ -1,10 +1,11 @@
 """Forces and moments on the airplane in the takeoff run (HUANG 2011, eqs 2-20), compiled.
 
 Body axes x forward, y right, z down, origin at the CG; moments L, M, N about x, y, z. The
-functions take the :class:`~flighttest.ground.parameters.GroundParameters` of a point (and the
-tables they read, :class:`~flighttest.ground.packed.PackedTables`) and return plain floats (or a :class:`Loads`), so that the equations of motion
-(:mod:`flighttest.ground.model`) and the balance method (:mod:`flighttest.ground.balance`) sum
-the same forces without allocating. :func:`forces_and_moments` is that one sum.
+functions take the :class:`~flighttest.ground.parameters.GroundParameters` of a point (and its
+tables, packed: :class:`~flighttest.ground.packed.PackedTables`) and return plain floats (or a
+:class:`Loads`), so that the equations of motion (:mod:`flighttest.ground.model`) and the balance
+method (:mod:`flighttest.ground.balance`) sum the same forces without allocating.
+:func:`forces_and_moments` is that one sum.
 
 The small functions are inlined into their callers by numba (``inline="always"``): the
 parameters are a named tuple that a compiled call would copy, and the array a call passes is
@@ -126,7 +127,7 @@ def thrust_loads(t, V_a, q, params, tables, thrust):
 
     HUANG 2011 eqs 7 and 9: along the thrust line inclined phi_T nose up, engine i at y_Ti
     (``tables.engine_lateral``, right positive) and l_T (``tables.engine_thrust_height``) above the
-    CG [m]. The available thrust is one engine's, taken once (:func:`engine_thrust`).
+    CG [m]. The available thrust is one engine's, taken once for all (:func:`available_thrust`).
     """
     data = tables.data
     cphi, sphi = params.cos_thrust_angle, params.sin_thrust_angle
@@ -146,7 +147,7 @@ def thrust_loads(t, V_a, q, params, tables, thrust):
     return T_sum, L_T, M_T, N_T
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def tire_side_force_ratio(slip, tables):
     """F_y / N [-] of a wheel at slip angle ``slip`` [rad]: -K(|slip|) slip, saturated past the table.
 

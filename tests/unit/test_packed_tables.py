@@ -6,10 +6,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from numba import typeof, types
 
 from flighttest import GroundConditions, load_aircraft
+from flighttest.ground.integrate import integrate
+from flighttest.ground.model import derivatives
 from flighttest.ground.packed import interpolate, pack_tables
 from flighttest.ground.parameters import build_model
+from flighttest.ground.simulate import run_model
 
 AIRCRAFT = Path(__file__).resolve().parents[2] / "campaigns" / "aircraft"
 
@@ -65,3 +69,26 @@ def test_interpolation_holds_the_end_values():
     assert interpolate(2.0, data, 1, 3) == pytest.approx(40.0)
     assert interpolate(-1.0, data, 1, 3) == 10.0 and interpolate(5.0, data, 1, 3) == 60.0
     assert interpolate(1.0, data, 1, 3) == 20.0
+
+
+def test_compiled_calls_hand_on_at_most_one_table_array():
+    """A table added later must not add an array to every compiled call (each costs time at every call, issue 24):
+    the tables reach the compiled models packed, and no tuple argument carries more than one array."""
+    model = build_model(load_aircraft(AIRCRAFT / "huang2011-4eng.yaml"), GroundConditions(mass=54e3, cg=0.25, t_pd=1.0),
+                        "right_outboard")
+    run_model(model, 40.0)
+    state = np.zeros(9)
+    state[2] = 40.0
+    derivatives(0.0, state, np.int64(0), model.params, model.packed, np.zeros(9), np.zeros(16))
+
+    def arrays(arg):
+        return sum(isinstance(t, types.Array) for t in arg)
+
+    assert arrays(typeof(model.tables)) == 10  # the named tables, as they were handed on before issue 24
+    for function in (integrate, derivatives):
+        assert function.signatures
+        for signature in function.signatures:
+            tuples = [arg for arg in signature if isinstance(arg, types.BaseTuple)]
+            assert tuples, function
+            for arg in tuples:
+                assert arrays(arg) <= 1, (function, arg)
