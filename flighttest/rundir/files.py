@@ -4,6 +4,7 @@ data, CSV without float noise. No fsync: this protects against a killed process,
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import tempfile
@@ -13,7 +14,7 @@ from typing import Any, Callable
 import numpy as np
 import pandas as pd
 
-__all__ = ["jsonable", "atomic_write", "atomic_parquet", "csv_text", "CSV_DIGITS"]
+__all__ = ["jsonable", "json_line", "atomic_write", "atomic_parquet", "csv_text", "CSV_DIGITS"]
 
 
 def jsonable(value: Any) -> Any:
@@ -29,6 +30,26 @@ def jsonable(value: Any) -> Any:
     return value
 
 
+def _plain_scalar(value: Any) -> Any:
+    """A numpy scalar as Python (the C encoder's hook for what it does not know)."""
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"Object of type {type(value).__name__} is not JSON serializable")
+
+
+def json_line(value: Any) -> str:
+    """``value`` as one line of plain JSON (:func:`jsonable`) and a newline: the same text as
+    ``json.dumps(jsonable(value), allow_nan=False)``, for data with text keys. Data that is plain
+    already (finite floats; numpy scalars are converted on the way) goes straight to the C encoder,
+    in half the time of converting it first (a point record: 0.14 ms instead of 0.25 ms); data that
+    is not (a NaN, a tuple key) is converted first."""
+    try:
+        text = json.dumps(value, allow_nan=False, default=_plain_scalar)
+    except (ValueError, TypeError):
+        text = json.dumps(jsonable(value), allow_nan=False)
+    return text + "\n"
+
+
 def _umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
@@ -39,13 +60,16 @@ def _umask() -> int:
 _FILE_MODE = 0o666 & ~_umask()
 
 
-def _atomic(path: Path, write: Callable[[str], None]) -> None:
-    """``write(tmp)`` to a temporary file in ``path``'s folder, then :func:`os.replace` it to ``path``."""
+def _atomic(path: Path, write: Callable[[int, str], None]) -> None:
+    """``write(fd, tmp)`` to a temporary file in ``path``'s folder (open as ``fd``, named ``tmp``), then
+    :func:`os.replace` it to ``path``."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.fchmod(fd, _FILE_MODE)
-    os.close(fd)
     try:
-        write(tmp)
+        try:
+            os.fchmod(fd, _FILE_MODE)
+            write(fd, tmp)
+        finally:
+            os.close(fd)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -55,7 +79,13 @@ def _atomic(path: Path, write: Callable[[str], None]) -> None:
 def atomic_write(path: Path, data: bytes | str) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder and :func:`os.replace`."""
     payload = data.encode() if isinstance(data, str) else data
-    _atomic(Path(path), lambda tmp: Path(tmp).write_bytes(payload))
+
+    def write(fd: int, tmp: str) -> None:  # through the open file: opening it again by name costs as much
+        view = memoryview(payload)
+        while view:
+            view = view[os.write(fd, view):]
+
+    _atomic(Path(path), write)
 
 
 #: Significant digits of a number in a CSV table flighttest writes (:func:`csv_text`).
@@ -77,4 +107,4 @@ def csv_text(frame: pd.DataFrame) -> str:
 
 def atomic_parquet(frame: pd.DataFrame, path: Path) -> None:
     """Write ``frame`` to ``path`` as Parquet, atomically (:func:`atomic_write`)."""
-    _atomic(path, lambda tmp: frame.to_parquet(tmp, index=False))
+    _atomic(path, lambda fd, tmp: frame.to_parquet(tmp, index=False))

@@ -28,7 +28,7 @@ import pandas as pd
 
 from ..errors import InputError, Problem
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
-from .files import atomic_parquet, atomic_write, csv_text, jsonable
+from .files import atomic_parquet, atomic_write, csv_text, json_line, jsonable
 
 __all__ = ["RunDirectory", "OWNED", "RESULT_COLUMNS", "read_run", "read_record", "results_frame"]
 
@@ -170,12 +170,12 @@ class RunDirectory:
         return self.histories / f"{point_id}.parquet"
 
     def write_point(self, record: dict, history: pd.DataFrame | None = None) -> None:
-        """Store one finished point: its history (if any) first, then its record (on one line: the
-        indented form takes Python's slow encoder, a tenth of an uncertainty sample's time)."""
+        """Store one finished point: its history (if any) first, then its record (on one line,
+        :func:`json_line`: the indented form takes Python's slow encoder, a tenth of an uncertainty
+        sample's time)."""
         if history is not None:
             atomic_parquet(history, self.history_path(record["point_id"]))
-        text = json.dumps(jsonable(record), allow_nan=False) + "\n"
-        atomic_write(self.point_path(record["point_id"]), text)
+        atomic_write(self.point_path(record["point_id"]), json_line(record))
 
     def read_point(self, point_id: str) -> dict | None:
         """The stored record of ``point_id``, or None if there is none (or it cannot be read)."""

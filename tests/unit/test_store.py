@@ -9,7 +9,9 @@ import pandas as pd
 import pytest
 
 from flighttest.errors import InputError
-from flighttest.rundir.files import atomic_write, jsonable
+import numpy as np
+
+from flighttest.rundir.files import atomic_write, json_line, jsonable
 from flighttest.rundir.store import MANIFEST_FORMAT, RESULT_COLUMNS, RunDirectory, results_frame
 
 
@@ -74,6 +76,16 @@ def test_point_history_is_written_with_the_record(tmp_path):
 
 def test_jsonable_turns_non_finite_numbers_into_null():
     assert jsonable({"a": math.inf, "b": (1.0, math.nan), "c": "x"}) == {"a": None, "b": [1.0, None], "c": "x"}
+
+
+@pytest.mark.parametrize("value", [
+    {"a": 1.5, "b": [0.1, (2, "x")], "c": None, "d": True, "e": {"f": 1e-300}},  # plain: the C encoder
+    {"a": np.float64(0.1), "b": np.int64(3), "c": np.bool_(True), "d": [np.float32(0.5)]},  # numpy scalars
+    {"a": math.inf, "b": (1.0, math.nan), "c": np.float64("nan")},  # non-finite: converted first
+    {(1, 2): 1.0, 3: "x"},  # keys that are not text
+])
+def test_a_record_line_is_the_json_of_its_plain_data(value):
+    assert json_line(value) == json.dumps(jsonable(value), allow_nan=False) + "\n"
 
 
 def test_results_table_has_the_column_contract_and_keeps_the_campaign_order(tmp_path):
