@@ -10,6 +10,7 @@ Changing anything here changes every id: stored runs could no longer be resumed.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from pathlib import Path
@@ -55,11 +56,17 @@ def point_id(kind: str, record: dict[str, Any]) -> str:
 
 
 def _at_id_default(kind: str, name: str, value: Any) -> bool:
+    default = _id_default(kind, name)
+    return default is not ALWAYS and value == default
+
+
+@functools.cache  # a constant of the registry, asked for every condition of every point (0.1 ms a point)
+def _id_default(kind: str, name: str) -> Any:
+    """The id default of the column ``name`` for points of ``kind``; :data:`ALWAYS` for an unknown column."""
     col = column(name)
     if col is None:
-        return False
-    default = legacy_of(kind, name) if col.of_conditions is not None else col.id_default
-    return default is not ALWAYS and value == default
+        return ALWAYS
+    return legacy_of(kind, name) if col.of_conditions is not None else col.id_default
 
 
 def input_hash(point_id: str, record: dict[str, Any], aircraft_digest: str) -> str:
