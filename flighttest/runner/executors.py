@@ -112,6 +112,7 @@ class LocalExecutor:
         self.workers = check_workers(jobs) if jobs else os.cpu_count() or 1
         self._pool = None
         self._env = None
+        self._closing = None  #: the thread that shuts the pool down once every task is done
 
     def __enter__(self):
         self._env = _single_threaded_children()
@@ -122,6 +123,8 @@ class LocalExecutor:
 
     def __exit__(self, *exc):
         try:
+            if self._closing is not None:
+                self._closing.join()
             self._pool.shutdown(wait=True, cancel_futures=True)
         finally:
             self._env.__exit__(None, None, None)
@@ -134,6 +137,10 @@ class LocalExecutor:
         for future in as_completed(futures):
             exc = future.exception()
             yield futures[future], (None if exc else future.result()), exc
+        # every task is done: the workers end (about 1 s for an interpreter that loaded the physics)
+        # while the caller writes its tables; leaving the executor waits for them
+        self._closing = threading.Thread(target=self._pool.shutdown, name="flighttest-pool-shutdown")
+        self._closing.start()
 
 
 class DaskExecutor:

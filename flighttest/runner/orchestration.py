@@ -191,14 +191,15 @@ def run_campaign(campaign: Campaign, out_dir: str | Path, executor: Executor | N
                     records[item["record"]["point_id"]] = item["record"]
                     timings[item["record"]["point_id"]] = item["seconds"]
                 progress.advance(len(done), sum(item["record"]["status"] == "error" for item in done))
-    ordered = [records[p.point_id] for p in campaign.points]
-    run.write_results(ordered)
-    flights, _ = review_flights(campaign, run, resume=resume)
-    write_afm(campaign.afm, ordered, run.path)  # afm.csv: the AFM tables' cells
-    write_uncertainty(campaign.uncertainty, run, ordered)
-    # a section removed before a --resume leaves no table of it behind (the report would show it)
-    run.remove([name for section, names in _SECTION_OUTPUTS.items() if not getattr(campaign, section)
-                for name in names], keep=reads.values())
+        # the tables while the executor's workers end (LocalExecutor.map_unordered)
+        ordered = [records[p.point_id] for p in campaign.points]
+        run.write_results(ordered)
+        flights, _ = review_flights(campaign, run, resume=resume)
+        write_afm(campaign.afm, ordered, run.path)  # afm.csv: the AFM tables' cells
+        write_uncertainty(campaign.uncertainty, run, ordered)
+        # a section removed before a --resume leaves no table of it behind (the report would show it)
+        run.remove([name for section, names in _SECTION_OUTPUTS.items() if not getattr(campaign, section)
+                    for name in names], keep=reads.values())
     merging = None
     if rerun:
         from ..rerunlog import merge_parts
