@@ -26,11 +26,8 @@ import time
 from functools import partial
 from pathlib import Path
 
-from flighttest import load_aircraft
-from flighttest.campaign import load_campaign
-from flighttest.ground import find_vmcg
-from flighttest.runner import run_campaign
-from flighttest.runner.executors import LocalExecutor
+# flighttest is imported in the functions: a spawned worker imports this script again (as
+# ``__mp_main__``), and should load only what its task needs, as under the ``flighttest`` command
 
 AIRCRAFT = Path(__file__).resolve().parents[1] / "campaigns" / "aircraft" / "twinjet-example.yaml"
 CAMPAIGN = """format: flighttest-campaign/1
@@ -51,6 +48,8 @@ uncertainty:
 
 
 def _vmcg(aircraft, conditions):
+    from flighttest.ground import find_vmcg
+
     return find_vmcg(aircraft, conditions).V_mcg
 
 
@@ -62,6 +61,9 @@ def _cpu() -> float:
 
 def _run(path: Path, out: Path, jobs: int) -> tuple[float, float, object, object]:
     """Load and run the campaign at ``path`` into ``out`` on ``jobs`` workers: wall [s], CPU [s], campaign, outcome."""
+    from flighttest.campaign import load_campaign
+    from flighttest.runner import LocalExecutor, run_campaign
+
     wall, cpu = time.perf_counter(), _cpu()
     campaign = load_campaign(path)
     outcome = run_campaign(campaign, out, LocalExecutor(jobs), rerun=False, progress_stream=open("/dev/null", "w"))
@@ -80,6 +82,7 @@ def main(argv=None) -> None:
     parser.add_argument("--baseline-samples", type=int, default=1000)
     parser.add_argument("--no-check", action="store_true", help="skip the --jobs 1 run and its comparison")
     args = parser.parse_args(argv)
+    import flighttest.campaign.loader, flighttest.ground, flighttest.runner.orchestration  # noqa: F401, E401 - before the clocks
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "uncertainty.yaml"
         path.write_text(CAMPAIGN.format(aircraft=AIRCRAFT, samples=args.samples))
@@ -92,6 +95,8 @@ def main(argv=None) -> None:
             agreed = "yes" if _same(Path(tmp) / "two", Path(tmp) / "one") else "no"
             print(f"jobs=1 wall_s={one_wall:.2f} cpu_s={one_cpu:.2f}", flush=True)
         samples = [p.conditions for p in campaign.points if p.sample_of is not None][: args.baseline_samples]
+    from flighttest import load_aircraft
+
     aircraft = load_aircraft(AIRCRAFT)
     base = time.perf_counter()
     with multiprocessing.get_context("spawn").Pool(2) as pool:

@@ -9,10 +9,12 @@ import math
 import os
 import tempfile
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pandas is imported by the callers that have tables (a worker storing records needs none)
+    import pandas as pd
 
 __all__ = ["jsonable", "json_line", "atomic_write", "atomic_parquet", "csv_text", "CSV_DIGITS"]
 

@@ -22,13 +22,14 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Iterable
-
-import pandas as pd
+from typing import TYPE_CHECKING, Iterable
 
 from ..errors import InputError, Problem
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
 from .files import atomic_parquet, atomic_write, csv_text, json_line, jsonable
+
+if TYPE_CHECKING:  # imported where a table is made: a worker storing records needs none
+    import pandas as pd
 
 __all__ = ["RunDirectory", "OWNED", "RESULT_COLUMNS", "read_run", "read_record", "results_frame"]
 
@@ -243,6 +244,8 @@ def results_frame(records: Iterable[dict]) -> pd.DataFrame:
     columns are strings or None, ``meets_113_vsr`` is a nullable boolean: the same records always
     give the same bytes.
     """
+    import pandas as pd
+
     rows = [result_row(r) for r in records]
     frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     for column in COLUMNS:

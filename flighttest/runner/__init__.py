@@ -24,10 +24,15 @@ merge). The evaluator stays outside, in :mod:`flighttest.runner.evaluate`: it is
 is given, not part of the execution.
 """
 
-from .batches import BATCHES_PER_WORKER, MAX_BATCH, Evaluator, make_batches, point_record, run_batch
-from .executors import THREAD_VARIABLES, DaskExecutor, Executor, LocalExecutor
-from .orchestration import VERSIONED, RunOutcome, run_campaign
-from .progress import make_progress
+from ..lazy import lazy_names
+
+# Imported on first use: a worker process unpickles run_batch from .batches, and importing this package
+# first must not load what only the run's own process needs (the tables, the report's sections; pandas).
+_LAZY = {name: ".batches" for name in ("BATCHES_PER_WORKER", "MAX_BATCH", "Evaluator", "make_batches",
+                                         "point_record", "run_batch")}
+_LAZY.update({name: ".executors" for name in ("THREAD_VARIABLES", "DaskExecutor", "Executor", "LocalExecutor")})
+_LAZY.update({name: ".orchestration" for name in ("VERSIONED", "RunOutcome", "run_campaign")})
+_LAZY["make_progress"] = ".progress"
 
 __all__ = [
     "Executor",
@@ -45,3 +50,4 @@ __all__ = [
     "THREAD_VARIABLES",
     "VERSIONED",
 ]
+__getattr__, __dir__ = lazy_names(__name__, _LAZY)
