@@ -241,7 +241,12 @@ def conditions_record(kind: Kind, conditions: Any) -> dict[str, Any]:
 def result_row(record: dict) -> dict[str, Any]:
     """One results-table row from a point record: every column, None where it does not apply."""
     conditions = record.get("conditions") or {}
-    return {c.name: conditions.get(c.name) if c.is_condition else c.of_record(record) for c in COLUMNS}
+    return {name: conditions.get(name) if of_record is None else of_record(record) for name, of_record in _ROW}
+
+
+#: Per column of a results row: its name and how a result is read (None for a condition), looked up
+#: once rather than for every cell of a 10,000-row table.
+_ROW = tuple((c.name, None if c.is_condition else c.of_record) for c in COLUMNS)
 
 
 def display(name: str, value: Any) -> Any:
