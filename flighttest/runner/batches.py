@@ -144,7 +144,8 @@ def make_batches(points: Sequence[TestPoint], workers: int, batch_size: int | No
     """Consecutive points of one kind, grouped so that each worker gets several batches.
 
     ``batch_size`` fixes the size; by default it is ``ceil(n / (BATCHES_PER_WORKER * workers))``,
-    at most :data:`MAX_BATCH` of the kind. An uncertainty sample counts as the kind ``vmcg_sample``;
+    at most :data:`MAX_BATCH` of the kind, and when held to that the last ``workers`` batches of
+    the kind are split in four. An uncertainty sample counts as the kind ``vmcg_sample``;
     with the ``aircraft``, a vmca point that runs the simulated V_MCA as ``vmca_dynamic`` (without it,
     as a static one).
     """
@@ -159,5 +160,12 @@ def make_batches(points: Sequence[TestPoint], workers: int, batch_size: int | No
         if not of_kind:
             continue
         size = batch_size or max(1, min(MAX_BATCH[kind], math.ceil(len(of_kind) / (BATCHES_PER_WORKER * workers))))
-        batches.extend(of_kind[i : i + size] for i in range(0, len(of_kind), size))
+        # held to MAX_BATCH: the last round (a batch per worker) in quarters, so that the workers end
+        # within a quarter of a batch of each other (a batch of 250 samples: about a second)
+        count = math.ceil(len(of_kind) / size)
+        held = batch_size is None and count > BATCHES_PER_WORKER * workers
+        end = (count - workers) * size if held else len(of_kind)
+        batches.extend(of_kind[i : i + size] for i in range(0, end, size))
+        quarter = max(1, size // 4)
+        batches.extend(of_kind[i : i + quarter] for i in range(end, len(of_kind), quarter))
     return batches

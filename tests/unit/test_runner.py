@@ -5,12 +5,13 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
 from flighttest.campaign import load_campaign
 from flighttest.core.results import VmcaResult
-from flighttest.runner import DaskExecutor, LocalExecutor, make_batches, run_batch, run_campaign
+from flighttest.runner import MAX_BATCH, DaskExecutor, LocalExecutor, make_batches, run_batch, run_campaign
 from flighttest.runner.evaluate import Evaluation
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -52,6 +53,17 @@ def test_batches_group_points_of_one_kind(tmp_path):
     assert sum(len(b) for b in batches) == 100
     assert len(batches) == 15 and max(map(len, batches)) == 7  # ceil(100 / (8 batches x 2 workers))
     assert [len(b) for b in make_batches(points, workers=2, batch_size=40)] == [40, 40, 20]
+
+
+def test_batches_held_to_their_largest_end_in_quarters():
+    # 10,008 uncertainty samples on two workers: batches of MAX_BATCH, the last round (one per worker)
+    # in quarters, so that the workers end within a quarter batch of each other; every point once, in order
+    samples = [SimpleNamespace(kind="vmcg", sample_of="base") for _ in range(10_008)]
+    batches = make_batches(samples, workers=2)
+    size = MAX_BATCH["vmcg_sample"]
+    assert [len(b) for b in batches] == [size] * 39 + [size // 4] * 4 + [10_008 - 39 * size - 4 * (size // 4)]
+    assert list(map(id, (p for b in batches for p in b))) == list(map(id, samples))
+    assert {len(b) for b in make_batches(samples[:2000], workers=2)} == {125}  # not held: all alike
 
 
 def test_run_batch_stores_every_point_and_records_failures(tmp_path):
