@@ -22,13 +22,14 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Iterable
-
-import pandas as pd
+from typing import TYPE_CHECKING, Iterable
 
 from ..errors import InputError, Problem
 from .columns import COLUMNS, RESULT_COLUMNS, result_row
-from .files import atomic_parquet, atomic_write, csv_text, jsonable
+from .files import atomic_parquet, atomic_write, csv_text, json_line, jsonable
+
+if TYPE_CHECKING:  # imported where a table is made: a worker storing records needs none
+    import pandas as pd
 
 __all__ = ["RunDirectory", "OWNED", "RESULT_COLUMNS", "read_run", "read_record", "results_frame"]
 
@@ -170,12 +171,12 @@ class RunDirectory:
         return self.histories / f"{point_id}.parquet"
 
     def write_point(self, record: dict, history: pd.DataFrame | None = None) -> None:
-        """Store one finished point: its history (if any) first, then its record (on one line: the
-        indented form takes Python's slow encoder, a tenth of an uncertainty sample's time)."""
+        """Store one finished point: its history (if any) first, then its record (on one line,
+        :func:`json_line`: the indented form takes Python's slow encoder, a tenth of an uncertainty
+        sample's time)."""
         if history is not None:
             atomic_parquet(history, self.history_path(record["point_id"]))
-        text = json.dumps(jsonable(record), allow_nan=False) + "\n"
-        atomic_write(self.point_path(record["point_id"]), text)
+        atomic_write(self.point_path(record["point_id"]), json_line(record))
 
     def read_point(self, point_id: str) -> dict | None:
         """The stored record of ``point_id``, or None if there is none (or it cannot be read)."""
@@ -243,6 +244,8 @@ def results_frame(records: Iterable[dict]) -> pd.DataFrame:
     columns are strings or None, ``meets_113_vsr`` is a nullable boolean: the same records always
     give the same bytes.
     """
+    import pandas as pd
+
     rows = [result_row(r) for r in records]
     frame = pd.DataFrame(rows, columns=list(RESULT_COLUMNS))
     for column in COLUMNS:
