@@ -110,7 +110,7 @@ def _interrupted(process: subprocess.Popen) -> str:
     """Ctrl-C as a terminal sends it (SIGINT to the process group: the run and its workers); its stderr."""
     os.killpg(process.pid, signal.SIGINT)
     _, stderr = process.communicate(timeout=600)
-    assert process.returncode == 130
+    assert process.returncode == 130, stderr[-2000:]
     assert "Traceback" not in stderr and "KeyboardInterrupt" not in stderr
     assert "interrupted; the points finished so far are stored (continue with --resume)" in stderr
     return stderr
