@@ -92,10 +92,13 @@ def test_kill_9_then_resume_equals_a_clean_run(tmp_path, log, demo):
 
 def _run_in_background(campaign: Path, out: Path, *options: str) -> subprocess.Popen:
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    # As from a terminal: Ctrl-C not ignored, whatever started the tests (a shell's background job and nohup
+    # start with SIGINT ignored, and a child inherits that: the run would then never see the Ctrl-C).
     return subprocess.Popen(
         [sys.executable, "-c", "import sys; from flighttest.cli import main; sys.exit(main(sys.argv[1:]))",
          "run", str(campaign), "-o", str(out), *OPTIONS, *options],
-        env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def _wait_for(process: subprocess.Popen, ready) -> None:
