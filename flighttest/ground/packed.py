@@ -48,18 +48,19 @@ def pack_tables(tables) -> PackedTables:
     ``spool_time``, ``spool_fraction``, ``rudder_schedule_q``, ``rudder_schedule_limit`` and, for the
     ground, ``engine_thrust_height``, ``tire_slip`` and ``tire_K``.
     """
-    def column(name, like):
-        return np.asarray(getattr(tables, name, np.zeros_like(like)), dtype=float)
+    def column(name, missing=0):
+        value = getattr(tables, name, None)
+        return np.zeros(missing) if value is None else np.asarray(value, dtype=float)
 
-    lateral = column("engine_lateral", ())
+    lateral = column("engine_lateral")
     parts = {
         "engine_lateral": lateral,
-        "engine_thrust_height": column("engine_thrust_height", lateral),
-        "thrust_scale": column("thrust_scale", lateral),
-        "tire": np.concatenate([column("tire_slip", ()), column("tire_K", ())]),
-        "rudder_schedule": np.concatenate([column("rudder_schedule_q", ()), column("rudder_schedule_limit", ())]),
-        "thrust_table": column("thrust_table", ()),
-        "spool": np.concatenate([column("spool_time", ()), column("spool_fraction", ())]),
+        "engine_thrust_height": column("engine_thrust_height", lateral.size),
+        "thrust_scale": column("thrust_scale", lateral.size),
+        "tire": np.concatenate([column("tire_slip"), column("tire_K")]),
+        "rudder_schedule": np.concatenate([column("rudder_schedule_q"), column("rudder_schedule_limit")]),
+        "thrust_table": column("thrust_table"),
+        "spool": np.concatenate([column("spool_time"), column("spool_fraction")]),
     }
     starts = np.cumsum([0] + [p.size for p in parts.values()])[:-1]
     rows = {f"n_{name}": parts[name].size // 2 for name in ("tire", "rudder_schedule", "thrust_table", "spool")}
