@@ -32,6 +32,7 @@ from ..core.conditions import GroundConditions
 from ..core.critical_engine import NO_MOMENT_REASON, engines_to_evaluate, gives_asymmetric_moment, most_adverse
 from ..core.results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, build_model
+from .bisection import lowest_pass as bisected
 from .peaks import run_peaks
 from .simulate import DT, run_model
 
@@ -206,13 +207,9 @@ def search_model(
     # Lower edge of the window: bisect between the highest failing and the lowest passing speed.
     # Without a failure below the lowest pass, V_MCG is not bracketed: at or below the floor.
     reason = "" if lower_fail else BELOW_FLOOR_REASON.format(V=lowest_pass.summary.V_ef)
-    lo = lower_fail.summary.V_ef if lower_fail else lowest_pass.summary.V_ef
-    while lowest_pass.summary.V_ef - lo > tolerance:
-        run = simulate(0.5 * (lo + lowest_pass.summary.V_ef))
-        if passes(run):
-            lowest_pass = run
-        else:
-            lo = run.summary.V_ef
+    if lower_fail is not None:
+        lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, tolerance, simulate, passes,
+                               lambda r: _excess(r, conditions), runs)
     window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
     governing = lowest_pass if lowest_pass.history is not None or not peaks else run_model(
         model, lowest_pass.summary.V_ef, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
@@ -220,6 +217,15 @@ def search_model(
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
                       best, window, tuple(runs), governing, reason=reason, tolerance=tolerance,
                       peaks=run_peaks(model, governing) if peaks else None)
+
+
+def _excess(run: EngineFailureRun, conditions: GroundConditions) -> float | None:
+    """The criterion beyond the limit [m] (negative: within it) of a run recovered or beyond the limit on the
+    failed side, the lower edge's shape; None for a failure of another kind."""
+    s = run.summary
+    if s.outcome == "recovered" or (s.outcome == "exceeded" and s.governing_side == "failed"):
+        return _criterion(run, conditions) - conditions.deviation_limit
+    return None
 
 
 def _criterion(run: EngineFailureRun, conditions: GroundConditions) -> float:

@@ -1,0 +1,152 @@
+"""The V_MCG search's last bisection, in fewer runs and with plain bisection's answer to the bit.
+
+Bisection between a failing speed ``lo`` and a passing speed ``hi`` halves the bracket until it is no
+wider than the tolerance and returns its passing end: one run per halving, five from the search's
+2 m/s scan step to 0.1 m/s. The speeds it can try are fixed by ``lo``, ``hi`` and the tolerance
+(the midpoints, in floating point, of every path it can take), and under the search's assumption
+that the outcome is monotone in the speed within the bracket (a pass at V passes at every higher
+speed), a midpoint's outcome is known without a run once a pass at or below it, or a failure at or
+above it, is known. Its answer is then fixed by two runs: the adjacent pair of its final bracket
+that straddles the limit crossing.
+
+:func:`lowest_pass` runs that pair first. It interpolates where the criterion (the deviation the
+limit applies to, less the limit) crosses zero through the runs known so far, quadratic through the
+bracket's two ends and the nearest third run with a deviation, else linear, follows the bisection
+with the outcomes known and the predicted ones, and runs the unknown end of the predicted final
+bracket (the passing end first). After :data:`_PREDICTED` such runs the next is bisection's own next
+midpoint, so a poor prediction costs at most about four times bisection's runs. The answer is
+bisection's replayed on the outcomes known, and both ends of its final bracket are run (a pass, and a failure within the
+tolerance below): the same speed, to the bit, as bisection run by run whenever the outcome is
+monotone. Runs that contradict monotony (a failure above a pass) end the prediction: bisection then
+goes on run by run, reusing the runs made at its midpoints.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from ..core.results import EngineFailureRun
+
+__all__ = ["lowest_pass"]
+
+#: Predicted runs in a row before one of bisection's own midpoints: the straddling pair, and one more for
+#: a prediction a grid cell off (the quadratic through the scan's runs misses the crossing by 0.03 m/s on
+#: the HUANG example, half a cell of 0.0625 m/s; the runs next to it then pin it).
+_PREDICTED = 3
+
+
+def lowest_pass(lo: float, hi: EngineFailureRun, tolerance: float, simulate: Callable[[float], EngineFailureRun],
+                passes: Callable[[EngineFailureRun], bool], excess: Callable[[EngineFailureRun], float | None],
+                runs: list[EngineFailureRun]) -> EngineFailureRun:
+    """The lowest passing run of the bisection of ``[lo, hi]`` down to ``tolerance`` [m/s].
+
+    Parameters
+    ----------
+    lo : float
+        A failing engine-failure speed [m/s].
+    hi : EngineFailureRun
+        A passing run above ``lo``.
+    simulate : callable
+        Runs one engine-failure speed and appends the run to ``runs``.
+    passes : callable
+        Whether a run demonstrates control.
+    excess : callable
+        The run's deviation criterion less the limit [m] (negative: within it), or None when the
+        run gives none to interpolate (a failure of another kind).
+    runs : list
+        The runs so far (its entries inside the bracket decide outcomes; the nearest with a deviation
+        shape the interpolation), appended to by ``simulate``.
+    """
+    V_hi = hi.summary.V_ef
+    predicted = 0  # predicted runs since bisection's own last midpoint
+    while True:
+        known = {r.summary.V_ef: r for r in runs if lo <= r.summary.V_ef <= V_hi}
+        low_pass = min(U for U, r in known.items() if passes(r))
+        high_fail = max(U for U, r in known.items() if not passes(r))
+        monotone = high_fail < low_pass
+
+        def outcome(V: float) -> bool | None:
+            """V's outcome where the runs decide it (monotone: from the lowest pass up and the highest failure
+            down; else only a run at V), else None."""
+            if not monotone:
+                return passes(known[V]) if V in known else None
+            return True if V >= low_pass else False if V <= high_fail else None
+
+        path = _replay(lo, V_hi, tolerance, outcome)
+        if path.unknown is None:
+            # the answer stands on its two ends run: a pass, and a failure within the tolerance below
+            missing = [V for V in (path.hi, path.lo) if V not in known]
+            if not missing:
+                return known[path.hi]
+            simulate(missing[0])
+            continue
+        root = _crossing(known, runs, excess) if monotone and predicted < _PREDICTED else None
+        if root is None:
+            V, predicted = path.unknown, 0  # bisection's next midpoint
+        else:
+            end = _replay(lo, V_hi, tolerance, lambda V: V >= root if outcome(V) is None else outcome(V))
+            V, predicted = (end.hi if outcome(end.hi) is None else end.lo), predicted + 1
+        simulate(V)
+
+
+class _Path:
+    """Where a replayed bisection stopped: its bracket, and the first midpoint without an outcome (or None)."""
+
+    __slots__ = ("lo", "hi", "unknown")
+
+    def __init__(self, lo: float, hi: float, unknown: float | None):
+        self.lo, self.hi, self.unknown = lo, hi, unknown
+
+
+def _replay(lo: float, hi: float, tolerance: float, outcome: Callable[[float], bool | None]) -> _Path:
+    """Bisection of [lo fail, hi pass] on ``outcome`` (the arithmetic of the search's loop), stopped at a None."""
+    while hi - lo > tolerance:
+        mid = 0.5 * (lo + hi)
+        passed = outcome(mid)
+        if passed is None:
+            return _Path(lo, hi, mid)
+        if passed:
+            hi = mid
+        else:
+            lo = mid
+    return _Path(lo, hi, None)
+
+
+def _crossing(known: dict[float, EngineFailureRun], runs: list[EngineFailureRun],
+              excess: Callable[[EngineFailureRun], float | None]) -> float | None:
+    """The speed [m/s] where the interpolated criterion crosses the limit inside the known bracket, or None.
+
+    The bracket's ends are the highest known failure with a deviation and the lowest known pass; the
+    third point of the quadratic is the nearest other run with a deviation (from the scan).
+    """
+    points = {r.summary.V_ef: excess(r) for r in runs}
+    points = {V: e for V, e in points.items() if e is not None and math.isfinite(e)}
+    fails = [V for V in known if V in points and points[V] > 0.0]
+    passes = [V for V in known if V in points and points[V] <= 0.0]
+    if not fails or not passes or max(fails) >= min(passes):
+        return None
+    a, b = max(fails), min(passes)
+    others = sorted((V for V in points if V not in (a, b)), key=lambda V: min(abs(V - a), abs(V - b)))
+    root = _quadratic_root(a, b, others[0], points) if others else None
+    if root is None:  # secant through the two ends
+        root = a + (b - a) * points[a] / (points[a] - points[b])
+    return root if a < root < b else None
+
+
+def _quadratic_root(a: float, b: float, c: float, y: dict[float, float]) -> float | None:
+    """The root in (a, b) of the parabola through (a, y_a), (b, y_b), (c, y_c), or None (Newton's form)."""
+    ya, yb, yc = y[a], y[b], y[c]
+    f_ab = (yb - ya) / (b - a)
+    f_abc = ((yc - yb) / (c - b) - f_ab) / (c - a)
+    # y(V) = ya + (V - a) (f_ab + f_abc (V - b)) = f_abc u^2 + (f_ab - f_abc (b - a)) u + ya with u = V - a
+    p, q = f_abc, f_ab - f_abc * (b - a)
+    if p == 0.0:
+        return None if q == 0.0 else a - ya / q
+    disc = q * q - 4.0 * p * ya
+    if disc < 0.0:
+        return None
+    for u in ((-q - math.sqrt(disc)) / (2.0 * p), (-q + math.sqrt(disc)) / (2.0 * p)):
+        if 0.0 < u < b - a:
+            return a + u
+    return None
