@@ -28,7 +28,7 @@ from collections.abc import Callable
 
 from ..core.results import EngineFailureRun
 
-__all__ = ["lowest_pass"]
+__all__ = ["lowest_pass", "halves"]
 
 #: Predicted runs in a row before one of bisection's own midpoints: the straddling pair, and one more for
 #: a prediction a grid cell off (the quadratic through the scan's runs misses the crossing by 0.03 m/s on
@@ -36,10 +36,10 @@ __all__ = ["lowest_pass"]
 _PREDICTED = 3
 
 
-def lowest_pass(lo: float, hi: EngineFailureRun, tolerance: float, simulate: Callable[[float], EngineFailureRun],
-                passes: Callable[[EngineFailureRun], bool], excess: Callable[[EngineFailureRun], float | None],
-                runs: list[EngineFailureRun]) -> EngineFailureRun:
-    """The lowest passing run of the bisection of ``[lo, hi]`` down to ``tolerance`` [m/s].
+def lowest_pass(lo: float, hi: EngineFailureRun, split: Callable[[float, float], float | None],
+                simulate: Callable[[float], EngineFailureRun], passes: Callable[[EngineFailureRun], bool],
+                excess: Callable[[EngineFailureRun], float | None], runs: list[EngineFailureRun]) -> EngineFailureRun:
+    """The lowest passing run of the bisection of ``[lo, hi]``.
 
     Parameters
     ----------
@@ -47,6 +47,9 @@ def lowest_pass(lo: float, hi: EngineFailureRun, tolerance: float, simulate: Cal
         A failing engine-failure speed [m/s].
     hi : EngineFailureRun
         A passing run above ``lo``.
+    split : callable
+        The bisection's midpoint of a bracket (lo, hi) [m/s], None when it is narrow enough:
+        :func:`halves` (the speeds) or the scan's grid (its indices).
     simulate : callable
         Runs one engine-failure speed and appends the run to ``runs``.
     passes : callable
@@ -73,7 +76,7 @@ def lowest_pass(lo: float, hi: EngineFailureRun, tolerance: float, simulate: Cal
                 return passes(known[V]) if V in known else None
             return True if V >= low_pass else False if V <= high_fail else None
 
-        path = _replay(lo, V_hi, tolerance, outcome)
+        path = _replay(lo, V_hi, split, outcome)
         if path.unknown is None:
             # the answer stands on its two ends run: a pass, and a failure within the tolerance below
             missing = [V for V in (path.hi, path.lo) if V not in known]
@@ -85,7 +88,7 @@ def lowest_pass(lo: float, hi: EngineFailureRun, tolerance: float, simulate: Cal
         if root is None:
             V, predicted = path.unknown, 0  # bisection's next midpoint
         else:
-            end = _replay(lo, V_hi, tolerance, lambda V: V >= root if outcome(V) is None else outcome(V))
+            end = _replay(lo, V_hi, split, lambda V: V >= root if outcome(V) is None else outcome(V))
             V, predicted = (end.hi if outcome(end.hi) is None else end.lo), predicted + 1
         simulate(V)
 
@@ -99,10 +102,15 @@ class _Path:
         self.lo, self.hi, self.unknown = lo, hi, unknown
 
 
-def _replay(lo: float, hi: float, tolerance: float, outcome: Callable[[float], bool | None]) -> _Path:
-    """Bisection of [lo fail, hi pass] on ``outcome`` (the arithmetic of the search's loop), stopped at a None."""
-    while hi - lo > tolerance:
-        mid = 0.5 * (lo + hi)
+def halves(tolerance: float) -> Callable[[float, float], float | None]:
+    """Bisection's split of a speed bracket until it is no wider than ``tolerance`` [m/s] (the search's arithmetic)."""
+    return lambda lo, hi: 0.5 * (lo + hi) if hi - lo > tolerance else None
+
+
+def _replay(lo: float, hi: float, split: Callable[[float, float], float | None],
+            outcome: Callable[[float], bool | None]) -> _Path:
+    """Bisection of [lo fail, hi pass] on ``outcome``, stopped at a None."""
+    while (mid := split(lo, hi)) is not None:
         passed = outcome(mid)
         if passed is None:
             return _Path(lo, hi, mid)

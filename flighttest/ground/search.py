@@ -32,7 +32,7 @@ from ..core.conditions import GroundConditions
 from ..core.critical_engine import NO_MOMENT_REASON, engines_to_evaluate, gives_asymmetric_moment, most_adverse
 from ..core.results import EngineFailureRun, VmcgResult
 from .parameters import GroundModel, build_model
-from .bisection import lowest_pass as bisected
+from .bisection import halves, lowest_pass as bisected
 from .peaks import run_peaks
 from .simulate import DT, run_model
 
@@ -128,13 +128,18 @@ def search_model(
     limit = conditions.deviation_limit
     runs: list[EngineFailureRun] = []
 
+    done: dict[float, EngineFailureRun] = {}
+
     def simulate(V: float) -> EngineFailureRun:
         # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
         # centerline has failed: stop it there, d_max is then a lower bound.
+        if V in done:  # a jump's run, met again by the step-by-step scan
+            return done[V]
         stop = 2.0 * limit + (model.params.main_gear_half_track if conditions.deviation_at == "main_gear" else 0.0)
         run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
                         stop_deviation=stop, keep_history=keep_histories)
         runs.append(run)
+        done[V] = run
         return run
 
     def passes(run: EngineFailureRun) -> bool:
@@ -168,9 +173,26 @@ def search_model(
             V_above = run.summary.V_ef
         else:
             lower_fail = run  # every speed up to just below V_R fails
+    def grid(k: int) -> float:
+        return round(V_R - k * scan_step, 6)
+
+    fine = False  # step by step only (a jump met a speed above the window)
+    stride = 1  # the scan's last step [grid steps]: a jump goes at most twice as far
     while lower_fail is None:  # the downward scan, from ``run``
         if passes(run):
             lowest_pass = run
+            jump = None if fine else _jump(k, min(k_top, k + max(4, 2 * stride)), grid, runs, passes,
+                                           lambda r: _excess(r, conditions))
+            if jump is not None:
+                edge = _jumped(jump, k, grid, simulate, passes, above, lambda r: _excess(r, conditions), runs)
+                if edge is None:
+                    fine = True  # the scan goes on from k + 1, its runs reused
+                elif passes(edge[1]):  # the jump passed: every speed between passes (monotone)
+                    k, stride, run = jump, jump - k, edge[1]
+                    continue
+                else:
+                    lowest_pass, lower_fail = edge
+                    break
         elif live(run):  # the controllable speeds above it are not V_MCG's window: go on below
             lowest_pass, V_above = None, run.summary.V_ef
         elif above(run) and lowest_pass is None:
@@ -208,7 +230,7 @@ def search_model(
     # Without a failure below the lowest pass, V_MCG is not bracketed: at or below the floor.
     reason = "" if lower_fail else BELOW_FLOOR_REASON.format(V=lowest_pass.summary.V_ef)
     if lower_fail is not None:
-        lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, tolerance, simulate, passes,
+        lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, halves(tolerance), simulate, passes,
                                lambda r: _excess(r, conditions), runs)
     window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
     governing = lowest_pass if lowest_pass.history is not None or not peaks else run_model(
@@ -219,12 +241,65 @@ def search_model(
                       peaks=run_peaks(model, governing) if peaks else None)
 
 
+def _jump(k: int, k_max: int, grid, runs: list[EngineFailureRun], passes, excess) -> int | None:
+    """The scan index the pass at index ``k`` jumps to, or None (the next step, k + 1).
+
+    The predicted last pass: the grid speed at or above where the secant through the margins of
+    the two lowest passes so far (:func:`_excess`, 1 / d about linear in the speed) reaches the
+    limit, at most ``k_max`` (the caller's: twice the last step, so that a poor extrapolation far
+    from the edge costs little); None with fewer than two such passes or a jump of one step.
+    """
+    V_k = grid(k)
+    points = sorted((r.summary.V_ef, excess(r)) for r in runs if passes(r) and r.summary.V_ef >= V_k)
+    points = [(V, e) for V, e in points if e is not None and math.isfinite(e)][:2]
+    if len(points) < 2:
+        return None
+    (V0, e0), (V1, e1) = points
+    if not e1 < e0 < 0.0:  # the margin shrinks toward lower speeds, or no prediction
+        return None
+    V_star = V0 - e0 * (V1 - V0) / (e1 - e0)
+    target = min(k_max, int(math.floor((grid(0) - V_star) / (grid(0) - grid(1)) + 1e-9)))
+    return target if target > k + 1 else None
+
+
+def _jumped(target: int, k: int, grid, simulate, passes, above, excess, runs) -> tuple | None:
+    """The run at the jump's ``target`` index from the pass at ``k``, and the scan's edge below that pass.
+
+    Returns (None, the target's run) when it passes; (the scan's lowest pass, its first failure) on
+    adjacent indices when it fails, found between ``k`` and ``target`` by :func:`lowest_pass` on the
+    scan's grid (what the step-by-step scan finds when the outcome is monotone); None when a run
+    there is above the window (not parallel before liftoff, or beyond the limit on the live side),
+    where the step-by-step scan must decide.
+    """
+    landed = simulate(grid(target))
+    if passes(landed):
+        return None, landed
+    if above(landed):
+        return None
+    index = {grid(j): j for j in range(k, target + 1)}
+
+    def split(lo: float, hi: float) -> float | None:
+        i_lo, i_hi = index[lo], index[hi]
+        return grid((i_lo + i_hi) // 2) if i_lo - i_hi > 1 else None
+
+    hi = next(r for r in runs if r.summary.V_ef == grid(k))
+    edge = bisected(grid(target), hi, split, simulate, passes, excess, runs)
+    if any(above(r) for r in runs if grid(target) <= r.summary.V_ef <= grid(k)):
+        return None
+    fail = next(r for r in runs if r.summary.V_ef == grid(index[edge.summary.V_ef] + 1))
+    return edge, fail
+
+
 def _excess(run: EngineFailureRun, conditions: GroundConditions) -> float | None:
-    """The criterion beyond the limit [m] (negative: within it) of a run recovered or beyond the limit on the
-    failed side, the lower edge's shape; None for a failure of another kind."""
+    """The margin 1 / limit - 1 / criterion [1/m] (negative: within the limit) of a run recovered or beyond the
+    limit on the failed side, what the predictions interpolate (1 / d_max is about linear in the engine-failure
+    speed: on the HUANG example its steps over 2 m/s stay within 0.028-0.035 1/m from 56.7 down to 38.7 m/s,
+    while d_max's own grow from 0.2 to 2.4 m); None for a failure of another kind."""
     s = run.summary
-    if s.outcome == "recovered" or (s.outcome == "exceeded" and s.governing_side == "failed"):
-        return _criterion(run, conditions) - conditions.deviation_limit
+    if s.outcome == "recovered" or (s.outcome == "exceeded" and s.governing_side == "failed"
+                                    and s.ended_by != "deviation_stop"):  # (stopped: d_max only a lower bound)
+        criterion = _criterion(run, conditions)
+        return 1.0 / conditions.deviation_limit - 1.0 / criterion if criterion > 0.0 else None
     return None
 
 

@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from flighttest.ground.bisection import lowest_pass
+from flighttest.ground.bisection import halves, lowest_pass
 
 LIMIT = 9.0
 
@@ -23,7 +23,7 @@ def _search(d_of, lo, hi, tolerance=0.1, shape=True):
         runs.append(_run(V, d_of(V)))
         return runs[-1]
 
-    best = lowest_pass(lo, runs[1], tolerance, simulate, lambda r: r.summary.d <= LIMIT,
+    best = lowest_pass(lo, runs[1], halves(tolerance), simulate, lambda r: r.summary.d <= LIMIT,
                        (lambda r: r.summary.d - LIMIT) if shape else (lambda r: None), runs)
     return best.summary.V_ef, [r.summary.V_ef for r in runs[start:]]
 

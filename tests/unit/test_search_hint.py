@@ -39,7 +39,7 @@ def test_hint_gives_the_unhinted_vmcg(huang, t_pd, offset):
 def test_hint_near_the_result_saves_runs(huang):
     plain = find_vmcg(huang, huang_cond(1.5))
     hinted = find_vmcg(huang, huang_cond(1.5), hint=plain.V_mcg)
-    assert len(hinted.runs) < len(plain.runs) - 3
+    assert len(hinted.runs) < len(plain.runs)
     assert hinted.window[0] == plain.window[0] and hinted.window[1] <= plain.window[1]
 
 
