@@ -183,7 +183,9 @@ class VmcgResult:
     failed_engine: str  #: the engine that failed (the critical one when asked for)
     deviation_limit: float  #: the limit used [m]
     d_max: float | None  #: d_max of the run at V_mcg [m]
-    best_d_max: float  #: smallest d_max of any run that came back parallel [m] (inf if none)
+    #: smallest criterion d_max (the larger side's) of the search's runs that came back parallel [m] (inf if
+    #: none): of the runs made, so a scan's jump can step over a smaller one above V_MCG
+    best_d_max: float
     window: tuple[float, float] | None  #: controllable engine-failure speeds found, CAS [m/s]
     runs: tuple[EngineFailureRun, ...]  #: every run of the search, in the order tried
     governing: EngineFailureRun | None  #: the run at V_mcg (with its history)

@@ -20,6 +20,16 @@ decreases with speed), so that boundary is bisected and d_max checked there: no 
 missed, and no false V_MCG is reported when there is none (``not_demonstrable``, with the best
 d_max found). Assumption, stated: d_max decreases with the engine-failure speed among runs that
 come back parallel.
+
+Under that assumption the scan need not run every grid speed between the window's top and its
+lower edge: from a pass it jumps to the predicted last pass (1 / d_max extrapolated through the two
+lowest passes, at most twice its last step or four grid steps), and a jump that lands on a failure
+finds the edge between by a predicted bisection on the grid (:mod:`flighttest.ground.bisection`).
+Both end on the step-by-step scan's pair (its lowest pass, and its first failure one step below), so
+V_MCG, the window, d_max and the governing run are the step-by-step scan's, to the bit; the search log
+is shorter, and ``best_d_max``, the smallest over the runs made, can be larger (8 runs instead of 13 on the HUANG example at t_pd 1.5 s). A jump that meets a speed above
+the window (not parallel, or beyond the limit on the live side) leaves the rest to the steps, which
+reuse its runs. The last bisection, to ``tolerance``, runs its predicted straddling pair first the same way.
 """
 
 from __future__ import annotations
@@ -82,8 +92,9 @@ def find_vmcg(
         A V_MCG expected near this one, CAS [m/s] (an uncertainty sample: its base point's). The
         downward scan starts on its grid at or just above the hint instead of just below V_R, and
         widens upward while the runs fail, until bracketed: V_mcg is the unhinted search's (the same
-        grid, the same bisection) in about half the runs. Only the window's upper end differs: the
-        highest controllable speed tried, a lower bound of the unhinted one.
+        grid, the same bisection) in fewer runs (4 instead of 8 on the HUANG example at t_pd 1.5 s).
+        Only the window's upper end differs: the highest controllable speed tried, a lower bound of
+        the unhinted one.
     peaks : bool
         Keep the governing run's history and compute its peaks (:attr:`VmcgResult.peaks`); False
         saves a run when only V_MCG is wanted (``governing`` then has no history).

@@ -1,5 +1,5 @@
-"""The scan's predicted jumps (``search._jump``, ``search._jumped``): the step-by-step scan's V_MCG, window
-and best d_max, in fewer runs; a jump that meets a speed above the window leaves the rest to the steps."""
+"""The scan's predicted jumps (``search._jump``, ``search._jumped``): the step-by-step scan's V_MCG, window,
+d_max and governing run, in fewer runs; a jump that meets a speed above the window leaves the rest to the steps."""
 
 from dataclasses import replace
 from pathlib import Path
@@ -33,8 +33,8 @@ def test_jumps_give_the_step_by_step_result(monkeypatch, airplanes, name, engine
     cond = GroundConditions(mass=mass, cg=0.25, t_pd=t_pd, failed_engine=engine)
     plain = _step_by_step(monkeypatch, airplanes[name], cond)
     jumped = find_vmcg(airplanes[name], cond)
-    assert (jumped.status, jumped.V_mcg, jumped.window, jumped.best_d_max) == (
-        plain.status, plain.V_mcg, plain.window, plain.best_d_max)  # identical, not within a tolerance
+    # identical, not within a tolerance (best_d_max is the smallest over the runs made: a jump can skip it)
+    assert (jumped.status, jumped.V_mcg, jumped.window) == (plain.status, plain.V_mcg, plain.window)
     assert jumped.d_max == plain.d_max
     assert (jumped.governing and jumped.governing.summary) == (plain.governing and plain.governing.summary)
     # a jump that lands beyond the edge costs a run or two near it; far from it, it saves many
