@@ -1,4 +1,5 @@
-"""The V_MCG search's last bisection, in fewer runs and with plain bisection's answer to the bit.
+"""The V_MCG search's bisections (its last one, and its scan's after a jump), in fewer runs and with plain
+bisection's answer to the bit.
 
 Bisection between a failing speed ``lo`` and a passing speed ``hi`` halves the bracket until it is no
 wider than the tolerance and returns its passing end: one run per halving, five from the search's
@@ -9,16 +10,18 @@ speed), a midpoint's outcome is known without a run once a pass at or below it, 
 above it, is known. Its answer is then fixed by two runs: the adjacent pair of its final bracket
 that straddles the limit crossing.
 
-:func:`lowest_pass` runs that pair first. It interpolates where the criterion (the deviation the
-limit applies to, less the limit) crosses zero through the runs known so far, quadratic through the
-bracket's two ends and the nearest third run with a deviation, else linear, follows the bisection
-with the outcomes known and the predicted ones, and runs the unknown end of the predicted final
-bracket (the passing end first). After :data:`_PREDICTED` such runs the next is bisection's own next
-midpoint, so a poor prediction costs at most about four times bisection's runs. The answer is
-bisection's replayed on the outcomes known, and both ends of its final bracket are run (a pass, and a failure within the
-tolerance below): the same speed, to the bit, as bisection run by run whenever the outcome is
-monotone. Runs that contradict monotony (a failure above a pass) end the prediction: bisection then
-goes on run by run, reusing the runs made at its midpoints.
+:func:`lowest_pass` runs that pair first. It interpolates where the caller's margin (the search's:
+1 / limit - 1 / d_max, negative within the limit) crosses zero through the runs known so far,
+quadratic through the bracket's two ends and the nearest third run with a margin, else linear,
+follows the bisection with the outcomes known and the predicted ones, and runs the unknown end of
+the predicted final bracket (the passing end first). After :data:`_PREDICTED` such runs the next is
+bisection's own next midpoint, so a poor prediction costs at most about four times bisection's
+runs. The answer is bisection's replayed on the outcomes known, and both ends of its final bracket
+are run (a pass, and a failure within the tolerance below): the same speed, to the bit, as
+bisection run by run whenever the outcome is monotone. Runs that contradict monotony (a failure
+above a pass) end the prediction: bisection then goes on run by run, reusing the runs made at its
+midpoints. The same function bisects the search's scan grid (by index) where a jump of the scan
+lands on a failure (:mod:`flighttest.ground.search`).
 """
 
 from __future__ import annotations
@@ -31,8 +34,7 @@ from ..core.results import EngineFailureRun
 __all__ = ["lowest_pass", "halves"]
 
 #: Predicted runs in a row before one of bisection's own midpoints: the straddling pair, and one more for
-#: a prediction a grid cell off (the quadratic through the scan's runs misses the crossing by 0.03 m/s on
-#: the HUANG example, half a cell of 0.0625 m/s; the runs next to it then pin it).
+#: a prediction a grid cell (0.0625 m/s from a 2 m/s bracket) off; the runs next to it then pin it.
 _PREDICTED = 3
 
 
@@ -55,8 +57,8 @@ def lowest_pass(lo: float, hi: EngineFailureRun, split: Callable[[float, float],
     passes : callable
         Whether a run demonstrates control.
     excess : callable
-        The run's deviation criterion less the limit [m] (negative: within it), or None when the
-        run gives none to interpolate (a failure of another kind).
+        The run's margin, negative within the limit and zero at it, or None when the run gives
+        none to interpolate (a failure of another kind).
     runs : list
         The runs so far (its entries inside the bracket decide outcomes; the nearest with a deviation
         shape the interpolation), appended to by ``simulate``.

@@ -26,10 +26,11 @@ lower edge: from a pass it jumps to the predicted last pass (1 / d_max extrapola
 lowest passes, at most twice its last step or four grid steps), and a jump that lands on a failure
 finds the edge between by a predicted bisection on the grid (:mod:`flighttest.ground.bisection`).
 Both end on the step-by-step scan's pair (its lowest pass, and its first failure one step below), so
-V_MCG, the window, d_max and the governing run are the step-by-step scan's, to the bit; the search log
-is shorter, and ``best_d_max``, the smallest over the runs made, can be larger (8 runs instead of 13 on the HUANG example at t_pd 1.5 s). A jump that meets a speed above
-the window (not parallel, or beyond the limit on the live side) leaves the rest to the steps, which
-reuse its runs. The last bisection, to ``tolerance``, runs its predicted straddling pair first the same way.
+V_MCG, the window, d_max and the governing run are the step-by-step scan's, to the bit; the search
+log is shorter (8 runs instead of 16 on the HUANG example at t_pd 1.5 s), and ``best_d_max``, the
+smallest over the runs made, can be larger. A jump that meets a speed above the window (not
+parallel, or beyond the limit on the live side) leaves the rest to the steps, which reuse its runs.
+The last bisection, to ``tolerance``, runs its predicted straddling pair first the same way.
 """
 
 from __future__ import annotations
@@ -138,8 +139,7 @@ def search_model(
     """The V_MCG search of :func:`find_vmcg` on one resolved model (one failed engine)."""
     limit = conditions.deviation_limit
     runs: list[EngineFailureRun] = []
-
-    done: dict[float, EngineFailureRun] = {}
+    done: dict[float, EngineFailureRun] = {}  # the runs by speed
 
     def simulate(V: float) -> EngineFailureRun:
         # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
@@ -170,13 +170,17 @@ def search_model(
     V_above = V_R  # lowest speed known not to come back parallel before liftoff (V_R by definition)
     lowest_pass = lower_fail = None
     k_top = max(1, int((V_R - V_min) / scan_step))
+
+    def grid(k: int) -> float:  # the scan's speed k [m/s]
+        return round(V_R - k * scan_step, 6)
+
     # The scan's grid is V_R - k scan_step whether hinted or not: a hint only chooses where on it
     # the scan starts (at or just above the hint), so V_MCG is the unhinted search's.
     k = 1 if hint is None else min(max(1, int((V_R - hint) / scan_step)), k_top)
-    run = simulate(round(V_R - k * scan_step, 6))
+    run = simulate(grid(k))
     while k > 1 and not (passes(run) or above(run)):
         lower_fail, k = run, k - 1  # a failure at the hint: widen upward until bracketed
-        run = simulate(round(V_R - k * scan_step, 6))
+        run = simulate(grid(k))
     if lower_fail is not None:  # widened: ``run`` is the first speed above the failures
         if passes(run):
             lowest_pass = run
@@ -184,9 +188,6 @@ def search_model(
             V_above = run.summary.V_ef
         else:
             lower_fail = run  # every speed up to just below V_R fails
-    def grid(k: int) -> float:
-        return round(V_R - k * scan_step, 6)
-
     fine = False  # step by step only (a jump met a speed above the window)
     stride = 1  # the scan's last step [grid steps]: a jump goes at most twice as far
     while lower_fail is None:  # the downward scan, from ``run``
@@ -214,7 +215,7 @@ def search_model(
         k += 1
         if k > k_top:
             break
-        run = simulate(round(V_R - k * scan_step, 6))
+        run = simulate(grid(k))
 
     if lowest_pass is None and lower_fail is not None:
         # Straight from not_parallel to a failure: a window, if any, is at the parallel boundary.

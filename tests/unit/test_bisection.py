@@ -1,4 +1,5 @@
-"""The search's last bisection in fewer runs (:mod:`flighttest.ground.bisection`): plain bisection's answer to the bit."""
+"""The search's last bisection in fewer runs (:mod:`flighttest.ground.bisection`): plain bisection's
+answer to the bit."""
 
 from types import SimpleNamespace
 

@@ -49,7 +49,8 @@ def test_the_huang_point_takes_eight_runs_instead_of_thirteen(monkeypatch, airpl
 
 def test_jumps_in_a_crosswind_and_on_a_wet_runway(monkeypatch, airplanes):
     base = GroundConditions(mass=70_000.0, cg=0.25, t_pd=1.0, failed_engine="critical")
-    for change in ({"wind_speed": 10.0, "wind_from": 1.57}, {"runway_friction_factor": 0.5}, {"deviation_at": "main_gear"}):
+    changes = ({"wind_speed": 10.0, "wind_from": 1.57}, {"runway_friction_factor": 0.5}, {"deviation_at": "main_gear"})
+    for change in changes:
         cond = replace(base, **change)
         plain = _step_by_step(monkeypatch, airplanes["twinjet-example.yaml"], cond)
         jumped = find_vmcg(airplanes["twinjet-example.yaml"], cond)
