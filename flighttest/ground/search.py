@@ -140,6 +140,7 @@ def search_model(
     limit = conditions.deviation_limit
     runs: list[EngineFailureRun] = []
     done: dict[float, EngineFailureRun] = {}  # the runs by speed
+    candidates = False  # keep the histories of the runs that may govern (the last bisection's, for the peaks)
 
     def simulate(V: float) -> EngineFailureRun:
         # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
@@ -148,7 +149,7 @@ def search_model(
             return done[V]
         stop = 2.0 * limit + (model.params.main_gear_half_track if conditions.deviation_at == "main_gear" else 0.0)
         run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
-                        stop_deviation=stop, keep_history=keep_histories)
+                        stop_deviation=stop, keep_history=keep_histories or candidates)
         runs.append(run)
         done[V] = run
         return run
@@ -242,12 +243,16 @@ def search_model(
     # Without a failure below the lowest pass, V_MCG is not bracketed: at or below the floor.
     reason = "" if lower_fail else BELOW_FLOOR_REASON.format(V=lowest_pass.summary.V_ef)
     if lower_fail is not None:
+        candidates = peaks
         lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, halves(tolerance), simulate, passes,
                                lambda r: _excess(r, conditions), runs)
     window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
+    # the governing run with its history: the bisection's own (a pass never reaches the stop), else run again
     governing = lowest_pass if lowest_pass.history is not None or not peaks else run_model(
         model, lowest_pass.summary.V_ef, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
         keep_history=True)
+    if not keep_histories and candidates:  # the log without them, as asked
+        runs = [EngineFailureRun(r.summary) for r in runs]
     return VmcgResult("ok", lowest_pass.summary.V_ef, model.failed_engine, limit, _criterion(lowest_pass, conditions),
                       best, window, tuple(runs), governing, reason=reason, tolerance=tolerance,
                       peaks=run_peaks(model, governing) if peaks else None)

@@ -137,9 +137,10 @@ def run_model(
         params = params._replace(elevator_fixed=_pre_cut_elevator(params, model.packed, V_k0, psi0))
     # rows: the steps, those before t_pd, and steps cut at a low path speed (below ~2 m/s at dt 0.04 s)
     n_max = int(math.ceil(t_max / dt)) + int(math.ceil(model.t_pd / dt)) + 1000 if keep_history else 0
-    hist_t = np.zeros(n_max)
-    hist_state = np.zeros((n_max, N_STATE))
-    hist_outputs = np.zeros((n_max, n_outputs(len(model.engine_names))))
+    # (empty: the integrator writes the rows it returns, and a long buffer's untouched pages cost nothing)
+    hist_t = np.empty(n_max)
+    hist_state = np.empty((n_max, N_STATE))
+    hist_outputs = np.empty((n_max, n_outputs(len(model.engine_names))))
     (ended, d_max, t_dmax, x_dmax, d_gear, t_end, Va_end, n, t_par, t_rec, toward, toward_gear, fault, t_fault,
      l_max, l_gear, away, away_gear, t_1, departure, t_dep, pedal) = integrate(
         V_k0, psi0, model.t_pd, dt, t_max, stop_deviation, end == "rotation", params, model.packed, keep_history,

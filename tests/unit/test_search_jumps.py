@@ -89,3 +89,18 @@ def test_a_jump_onto_a_speed_above_the_window_is_left_to_the_steps():
     outcomes.clear()
     pass_run, fail_run = search._jumped(9, 1, grid, simulate, passes, above, excess, runs)
     assert (pass_run.summary.V_ef, fail_run.summary.V_ef) == (46.0, 44.0)  # adjacent on the grid
+
+
+def test_the_governing_run_is_the_bisections_own_with_the_history_of_a_run_at_vmcg(airplanes):
+    # the last bisection keeps its runs' histories (a pass never reaches the search's stop): no run again
+    from flighttest.ground.simulate import simulate_engine_failure
+
+    for name, engine, mass, t_pd in (CASES[3], CASES[8]):
+        cond = GroundConditions(mass=mass, cg=0.25, t_pd=t_pd, failed_engine=engine)
+        result = find_vmcg(airplanes[name], cond)
+        alone = simulate_engine_failure(airplanes[name], cond, result.V_mcg, failed_engine=result.failed_engine)
+        assert result.governing.summary == alone.summary
+        for field in ("t", "y", "psi", "delta_r", "thrust", "N_nose", "V_cas"):
+            assert (getattr(result.governing.history, field) == getattr(alone.history, field)).all(), field
+        assert all(run.history is None for run in result.runs)  # the log as asked: keep_histories=False
+        assert any(run.summary == result.governing.summary for run in result.runs)  # one of the search's runs
