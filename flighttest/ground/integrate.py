@@ -19,7 +19,9 @@ A departure (a main wheel off the runway, the path sideslip beyond the tire data
 non-finite state or an outgrown buffer is a numerical fault (:data:`FAULTS`) that the caller raises.
 The compiled functions use NumPy's error model: a division by zero gives an infinity or a NaN (a
 non-finite state is that fault) instead of raising, which keeps a zero check and an exception path out
-of every division (about 8 % of a step; the results are the same to the bit).
+of every division (about 8 % of a step; the results are the same to the bit). The small helpers are
+compiled once and called, not numba-inlined (``inline="always"`` typed them again at each of their call
+sites: 1.5 s of a cold start's 14.7 s of CPU; the time per step is the same, measured).
 The step ``dt`` is a parameter (default ``simulate.DT`` = 0.04 s: V_MCG within 0.005 m/s, d_max
 within 5 mm of a 5 ms step on both example airplanes); the step-size convergence is tested in
 ``tests/unit/test_ground_numerics.py``.
@@ -99,7 +101,7 @@ def _fault(state):
     return 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _departure(state, params, tables):
     """0 if ``state`` is on the runway and within the data, else the :data:`DEPARTURES` index."""
     if params.runway_half_width > 0.0:
@@ -115,7 +117,7 @@ def _departure(state, params, tables):
     return 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _margin(state, d_state, outputs, params, tables):
     """Whether the rudder that would stop the yaw acceleration is within full rudder: control to spare.
 
@@ -133,14 +135,14 @@ def _margin(state, d_state, outputs, params, tables):
     return abs(hold) <= full
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _main_gear_y(state, side, params):
     """Lateral position [m] of the outermost main wheel on the ``side`` (+1 right) of the failed engine."""
     return (state[State.Y_E] - params.main_gear_arm * math.sin(state[State.PSI])
             + side * params.main_gear_half_track * math.cos(state[State.PSI]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _hermite_y(state, new, theta, step):
     """y_e [m] at the fraction ``theta`` of a step of ``step`` [s]: cubic Hermite, dy_e/dt = V_k sin chi at both ends."""
     dy0 = state[State.V_K] * math.sin(state[State.CHI]) * step
@@ -150,7 +152,7 @@ def _hermite_y(state, new, theta, step):
             + (-2 * th3 + 3 * th2) * new[State.Y_E] + (th3 - th2) * dy1)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _record(hist_t, hist_state, hist_outputs, n, t, state, outputs):
     """Store time, state and outputs as row ``n`` of the history; return the next row (element loops: a
     slice assignment compiled numba's general broadcasting, a few seconds of a cold start)."""

@@ -1,5 +1,8 @@
 """One integration step of the ground run: classical RK4 for the kinematic states (x_e ... r), the exact
 solution of their first-order lags for the control surfaces (used by :mod:`flighttest.ground.integrate`).
+
+The lags are compiled once and called from their ten sites, not numba-inlined (which typed them again
+at each: 0.8 s of a cold start; the time per step is the same, measured).
 """
 
 from __future__ import annotations
@@ -16,13 +19,13 @@ __all__ = ["rk4_step"]
 _N_KINEMATIC = int(State.DELTA_R)  # x_e ... r: the RK4 states; the surfaces follow their exact lags
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _lag(delta0, command, decay):
     """Exact first-order lag: the deflection after a time whose decay factor exp(-t / T) is ``decay``."""
     return command + (delta0 - command) * decay
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def _lag_ramp(delta0, command, rate, travel, tau, T):
     """Exact first-order lag (time constant ``T``) driven by a ramp command, after ``tau`` [s].
 
