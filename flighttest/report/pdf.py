@@ -4,10 +4,18 @@ WeasyPrint fetches only ``data:`` URLs and files of the run directory and the te
 nothing from the network, so that a template of ``--templates`` cannot make the run fetch (or send)
 anything. A resource that cannot be fetched stops the PDF with an input error naming the template
 line that asks for it.
+
+The HTML inlines its figures as ``<svg>`` elements; the PDF gets each as an SVG image of itself,
+``<img class="svg" src="data:image/svg+xml;...">`` (still vector: WeasyPrint draws it with the same
+SVG code). Inline, each of a figure's hundreds of SVG nodes went through the document's CSS
+cascade: 13.1 -> 9.5 s for the report of 1,000 points. A template styles them as ``img.svg`` in the
+PDF (``report.css``: ``figure.figure img.svg``, as ``figure.figure svg``).
 """
 
 from __future__ import annotations
 
+import base64
+import re
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
@@ -58,7 +66,7 @@ def write_pdf(html: str, path: str | Path, base_dir: str | Path, templates: str 
             return super().fetch(url, headers)
 
     fetcher = LocalOnly(allowed_protocols={"file", "data"}, fail_on_errors=True)
-    document = weasyprint.HTML(string=html, base_url=Path(base_dir).resolve().as_uri() + "/", url_fetcher=fetcher)
+    document = weasyprint.HTML(string=_svg_as_images(html), base_url=Path(base_dir).resolve().as_uri() + "/", url_fetcher=fetcher)
     try:
         document.write_pdf(str(path))
     except FatalURLFetchingError as exc:
@@ -82,3 +90,15 @@ def _asking_for(url: str, templates: str | Path | None) -> tuple[str, int] | Non
                 if needle and needle in text:
                     return str(path), i
     return None
+
+
+_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+
+
+def _svg_as_images(html: str) -> str:
+    """``html`` with each inline ``<svg>`` element as an ``<img class="svg">`` of it (a data: URL)."""
+    def image(match: re.Match) -> str:
+        data = base64.b64encode(match.group(0).encode()).decode()
+        return f'<img class="svg" alt="" src="data:image/svg+xml;base64,{data}">'
+
+    return _SVG.sub(image, html)
