@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import NamedTuple
 
 from ..core.results import EngineFailureRun
 
@@ -60,7 +61,7 @@ def lowest_pass(lo: float, hi: EngineFailureRun, split: Callable[[float, float],
         The run's margin, negative within the limit and zero at it, or None when the run gives
         none to interpolate (a failure of another kind).
     runs : list
-        The runs so far (its entries inside the bracket decide outcomes; the nearest with a deviation
+        The runs so far (its entries inside the bracket decide outcomes; the nearest with a margin
         shape the interpolation), appended to by ``simulate``.
     """
     V_hi = hi.summary.V_ef
@@ -80,7 +81,7 @@ def lowest_pass(lo: float, hi: EngineFailureRun, split: Callable[[float, float],
 
         path = _replay(lo, V_hi, split, outcome)
         if path.unknown is None:
-            # the answer stands on its two ends run: a pass, and a failure within the tolerance below
+            # the answer stands on runs at both ends of the final bracket: a pass, and a failure below it
             missing = [V for V in (path.hi, path.lo) if V not in known]
             if not missing:
                 return known[path.hi]
@@ -95,13 +96,12 @@ def lowest_pass(lo: float, hi: EngineFailureRun, split: Callable[[float, float],
         simulate(V)
 
 
-class _Path:
+class _Path(NamedTuple):
     """Where a replayed bisection stopped: its bracket, and the first midpoint without an outcome (or None)."""
 
-    __slots__ = ("lo", "hi", "unknown")
-
-    def __init__(self, lo: float, hi: float, unknown: float | None):
-        self.lo, self.hi, self.unknown = lo, hi, unknown
+    lo: float
+    hi: float
+    unknown: float | None
 
 
 def halves(tolerance: float) -> Callable[[float, float], float | None]:
@@ -125,10 +125,10 @@ def _replay(lo: float, hi: float, split: Callable[[float, float], float | None],
 
 def _crossing(known: dict[float, EngineFailureRun], runs: list[EngineFailureRun],
               excess: Callable[[EngineFailureRun], float | None]) -> float | None:
-    """The speed [m/s] where the interpolated criterion crosses the limit inside the known bracket, or None.
+    """The speed [m/s] where the interpolated margin crosses zero inside the known bracket, or None.
 
-    The bracket's ends are the highest known failure with a deviation and the lowest known pass; the
-    third point of the quadratic is the nearest other run with a deviation (from the scan).
+    The bracket's ends are the highest known failure with a margin and the lowest known pass; the
+    third point of the quadratic is the nearest other run with a margin (from the scan).
     """
     points = {r.summary.V_ef: excess(r) for r in runs}
     points = {V: e for V, e in points.items() if e is not None and math.isfinite(e)}

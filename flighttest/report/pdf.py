@@ -66,7 +66,8 @@ def write_pdf(html: str, path: str | Path, base_dir: str | Path, templates: str 
             return super().fetch(url, headers)
 
     fetcher = LocalOnly(allowed_protocols={"file", "data"}, fail_on_errors=True)
-    document = weasyprint.HTML(string=_svg_as_images(html), base_url=Path(base_dir).resolve().as_uri() + "/", url_fetcher=fetcher)
+    document = weasyprint.HTML(string=_svg_as_images(html), base_url=Path(base_dir).resolve().as_uri() + "/",
+                               url_fetcher=fetcher)
     try:
         document.write_pdf(str(path))
     except FatalURLFetchingError as exc:
