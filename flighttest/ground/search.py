@@ -142,12 +142,13 @@ def search_model(
     done: dict[float, EngineFailureRun] = {}  # the runs by speed
     candidates = False  # keep the histories of the runs that may govern (the last bisection's, for the peaks)
 
+    # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
+    # centerline has failed: stop it there, d_max is then a lower bound.
+    stop = 2.0 * limit + (model.params.main_gear_half_track if conditions.deviation_at == "main_gear" else 0.0)
+
     def simulate(V: float) -> EngineFailureRun:
-        # A run whose CG is 2 limits (plus the half track, for the gear criterion) off the
-        # centerline has failed: stop it there, d_max is then a lower bound.
         if V in done:  # a jump's run, met again by the step-by-step scan
             return done[V]
-        stop = 2.0 * limit + (model.params.main_gear_half_track if conditions.deviation_at == "main_gear" else 0.0)
         run = run_model(model, V, dt=dt, deviation_limit=limit, deviation_at=conditions.deviation_at,
                         stop_deviation=stop, keep_history=keep_histories or candidates)
         runs.append(run)
@@ -163,6 +164,9 @@ def search_model(
 
     def above(run: EngineFailureRun) -> bool:  # a failure of a speed above the window
         return run.summary.outcome == "not_parallel" or live(run)
+
+    def margin(run: EngineFailureRun) -> float | None:  # what the jumps and bisections interpolate
+        return _excess(run, conditions)
 
     # Downward scan from just below V_R: not_parallel ... recovered ... first failure. The lowest
     # speed keeps the ground speed at V_min or more in a headwind (ground speed = TAS + wind_x).
@@ -194,10 +198,9 @@ def search_model(
     while lower_fail is None:  # the downward scan, from ``run``
         if passes(run):
             lowest_pass = run
-            jump = None if fine else _jump(k, min(k_top, k + max(4, 2 * stride)), grid, runs, passes,
-                                           lambda r: _excess(r, conditions))
+            jump = None if fine else _jump(k, min(k_top, k + max(4, 2 * stride)), grid, runs, passes, margin)
             if jump is not None:
-                edge = _jumped(jump, k, grid, simulate, passes, above, lambda r: _excess(r, conditions), runs)
+                edge = _jumped(jump, k, grid, simulate, passes, above, margin, runs)
                 if edge is None:
                     fine = True  # the scan goes on from k + 1, its runs reused
                 elif passes(edge[1]):  # the jump passed: every speed between passes (monotone)
@@ -244,8 +247,8 @@ def search_model(
     reason = "" if lower_fail else BELOW_FLOOR_REASON.format(V=lowest_pass.summary.V_ef)
     if lower_fail is not None:
         candidates = peaks
-        lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, halves(tolerance), simulate, passes,
-                               lambda r: _excess(r, conditions), runs)
+        lowest_pass = bisected(lower_fail.summary.V_ef, lowest_pass, halves(tolerance), simulate, passes, margin,
+                               runs)
     window = (lowest_pass.summary.V_ef, max(r.summary.V_ef for r in runs if passes(r)))
     # the governing run with its history: the bisection's own (a pass never reaches the stop), else run again
     governing = lowest_pass if lowest_pass.history is not None or not peaks else run_model(
